@@ -76,6 +76,35 @@ pub struct BusLoad {
     pub torque: Vector3<f64>,
 }
 
+/// Everything the bus reports at a state under a load (what a coupled mechanism and a host
+/// read). Frames as in the module docs: B the body frame (origin at the attachment point), I
+/// inertial.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BusOutputs {
+    /// Angular velocity of B relative to I, in B (rad/s).
+    pub omega: Vector3<f64>,
+    /// Angular acceleration of B relative to I, in B (rad/s²), under the load.
+    pub alpha: Vector3<f64>,
+    /// Inertial acceleration of the attachment point, in B (m/s²), under the load.
+    pub accel: Vector3<f64>,
+    /// Attitude: rotation from B to I.
+    pub attitude: UnitQuaternion<f64>,
+    /// Position of the centre of mass, in I (m).
+    pub position: Vector3<f64>,
+    /// Velocity of the centre of mass, in I (m/s).
+    pub velocity: Vector3<f64>,
+    /// Position of the attachment point, in I (m).
+    pub attach_position: Vector3<f64>,
+    /// Velocity of the attachment point, in I (m/s).
+    pub attach_velocity: Vector3<f64>,
+    /// Linear momentum `m v_c`, in I (kg·m/s).
+    pub momentum: Vector3<f64>,
+    /// Angular momentum about I's origin, in I (N·m·s): `r_c × m v_c + R I_c ω`.
+    pub angular_momentum: Vector3<f64>,
+    /// Kinetic energy `½ m |v_c|² + ½ ωᵀ I_c ω` (J).
+    pub kinetic_energy: f64,
+}
+
 /// Errors of the bus model.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -168,6 +197,35 @@ impl Bus {
         let r = s.attitude * self.params.attach;
         let v = s.attitude * s.omega.cross(&self.params.attach);
         (s.position + r, s.velocity + v)
+    }
+
+    /// Angular momentum about I's origin, in I (N·m·s).
+    pub fn angular_momentum_about_origin(&self, s: &BusState) -> Vector3<f64> {
+        s.position.cross(&(s.velocity * self.params.mass)) + self.angular_momentum(s)
+    }
+
+    /// Kinetic energy (J).
+    pub fn kinetic_energy(&self, s: &BusState) -> f64 {
+        0.5 * self.params.mass * s.velocity.norm_squared()
+            + 0.5 * s.omega.dot(&(self.params.inertia * s.omega))
+    }
+
+    /// Every output at state `s` under `load` (the load enters only `alpha` and `accel`).
+    pub fn outputs(&self, s: &BusState, load: &BusLoad) -> BusOutputs {
+        let (attach_position, attach_velocity) = self.attach_motion(s);
+        BusOutputs {
+            omega: s.omega,
+            alpha: self.alpha(&s.omega, load),
+            accel: self.attach_accel(s, load),
+            attitude: s.attitude,
+            position: s.position,
+            velocity: s.velocity,
+            attach_position,
+            attach_velocity,
+            momentum: s.velocity * self.params.mass,
+            angular_momentum: self.angular_momentum_about_origin(s),
+            kinetic_energy: self.kinetic_energy(s),
+        }
     }
 
     /// Advances `s` by `h` (s) under `load` held constant.

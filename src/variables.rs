@@ -30,6 +30,8 @@ use crate::sim::{
     slot,
 };
 
+pub mod bus;
+
 /// The FMI 2.0 base type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum VarType {
@@ -128,9 +130,11 @@ pub enum Role {
     Events,
 }
 
-/// One scalar variable of the model description.
+/// One scalar variable of the model description. `R` is what the variable is inside an
+/// instance (the get/set dispatch): [`Role`] for a mechanism, another type for another unit
+/// (`variables::bus`).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Variable {
+pub struct Variable<R = Role> {
     /// Value reference (= index in the table).
     pub vr: u32,
     /// Structured name.
@@ -156,7 +160,7 @@ pub struct Variable {
     /// Description.
     pub description: String,
     /// Dispatch role.
-    pub role: Role,
+    pub role: R,
 }
 
 /// A unit definition: name, SI base-unit exponents `(kg, m, s, rad)`, display units

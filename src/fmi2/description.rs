@@ -1,10 +1,15 @@
-//! `modelDescription.xml`, rendered from the variable table (pure: no IO).
+//! `modelDescription.xml`, rendered from a variable table (pure: no IO): any table that
+//! implements [`Describe`], the mechanisms' [`VariableTable`] and the spacecraft bus's
+//! [`BusTable`], through the same code.
 //!
 //! The GUID is a 128-bit hash (two independent FNV-1a 64 hashes) of the description rendered
 //! with an empty `guid` attribute, so that any change of the table, the capabilities or the
 //! crate version gives another GUID, and a stale binary fails at `fmi2Instantiate`.
 
-use crate::variables::{Causality, Initial, UNITS, VarType, Variability, VariableTable};
+use crate::variables::bus::{self as busvars, BusTable};
+use crate::variables::{
+    Causality, Initial, UNITS, UnitDef, VarType, Variability, Variable, VariableTable,
+};
 use std::fmt::Write as _;
 
 /// The log categories declared in `<LogCategories>` (name, description). The FMU logs each
@@ -29,14 +34,99 @@ pub const LOG_CATEGORIES: [(&str, &str); 5] = [
 /// The crate version written into `generationTool`.
 pub const GENERATION_TOOL: &str = concat!("screwfmu ", env!("CARGO_PKG_VERSION"));
 
+/// What the description says about a unit besides its variables.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Header<'a> {
+    /// `modelName` and `modelIdentifier`.
+    pub model_identifier: &'a str,
+    /// `description`.
+    pub description: &'a str,
+    /// `<DefaultExperiment>`: start, stop, step (s).
+    pub default_experiment: (f64, f64, f64),
+    /// `maxOutputDerivativeOrder` (what `fmi2GetRealOutputDerivatives` provides).
+    pub max_output_derivative_order: u32,
+}
+
+/// A variable table that [`render`] can describe: header, units, variables (value reference
+/// = index), the model structure.
+pub trait Describe {
+    /// What a variable is inside an instance of the unit (its get/set dispatch).
+    type Role;
+    /// Model identifier, description, default experiment, capabilities.
+    fn header(&self) -> Header<'_>;
+    /// `<UnitDefinitions>`: every unit the variables use (more is allowed).
+    fn units(&self) -> &[UnitDef];
+    /// The variables; `variables()[k].vr == k`.
+    fn variables(&self) -> &[Variable<Self::Role>];
+    /// `<InitialUnknowns>`: 0-based index of each output with the 0-based indices of the
+    /// knowns it depends on in Initialization Mode.
+    fn initial_unknowns(&self) -> Vec<(usize, Vec<usize>)>;
+    /// `<Outputs>`: 0-based indices of the outputs, in table order.
+    fn outputs(&self) -> Vec<usize> {
+        self.variables()
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Output)
+            .map(|(k, _)| k)
+            .collect()
+    }
+}
+
+impl Describe for VariableTable {
+    type Role = crate::variables::Role;
+    fn header(&self) -> Header<'_> {
+        let m = &self.mechanism;
+        Header {
+            model_identifier: m.model_identifier,
+            description: m.description,
+            default_experiment: (m.start_time, m.stop_time, m.step_size),
+            max_output_derivative_order: 2,
+        }
+    }
+    fn units(&self) -> &[UnitDef] {
+        &UNITS
+    }
+    fn variables(&self) -> &[Variable<Self::Role>] {
+        &self.vars
+    }
+    fn initial_unknowns(&self) -> Vec<(usize, Vec<usize>)> {
+        VariableTable::initial_unknowns(self)
+    }
+    fn outputs(&self) -> Vec<usize> {
+        VariableTable::outputs(self)
+    }
+}
+
+impl Describe for BusTable {
+    type Role = busvars::BusRole;
+    fn header(&self) -> Header<'_> {
+        Header {
+            model_identifier: busvars::MODEL_IDENTIFIER,
+            description: busvars::DESCRIPTION,
+            default_experiment: busvars::DEFAULT_EXPERIMENT,
+            // No fmi2GetRealOutputDerivatives: alpha and accel are outputs themselves.
+            max_output_derivative_order: 0,
+        }
+    }
+    fn units(&self) -> &[UnitDef] {
+        &busvars::UNITS
+    }
+    fn variables(&self) -> &[Variable<Self::Role>] {
+        &self.vars
+    }
+    fn initial_unknowns(&self) -> Vec<(usize, Vec<usize>)> {
+        BusTable::initial_unknowns(self)
+    }
+}
+
 /// The complete `modelDescription.xml` of `table`, GUID included.
-pub fn render(table: &VariableTable) -> String {
+pub fn render<T: Describe + ?Sized>(table: &T) -> String {
     let body = render_with_guid(table, "");
     render_with_guid(table, &guid_of(&body))
 }
 
 /// The GUID of `table` (the one [`render`] writes).
-pub fn guid(table: &VariableTable) -> String {
+pub fn guid<T: Describe + ?Sized>(table: &T) -> String {
     guid_of(&render_with_guid(table, ""))
 }
 
@@ -114,8 +204,9 @@ fn initial(i: Initial) -> &'static str {
     }
 }
 
-fn render_with_guid(table: &VariableTable, guid: &str) -> String {
-    let m = &table.mechanism;
+fn render_with_guid<T: Describe + ?Sized>(table: &T, guid: &str) -> String {
+    let m = table.header();
+    let (start_time, stop_time, step_size) = m.default_experiment;
     let mut x = String::new();
     // NOTE: `write!` into a String cannot fail; the results are ignored on purpose.
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
@@ -129,11 +220,12 @@ fn render_with_guid(table: &VariableTable, guid: &str) -> String {
     );
     let _ = writeln!(
         x,
-        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
-        esc(m.model_identifier)
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="{}" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        esc(m.model_identifier),
+        m.max_output_derivative_order
     );
     let _ = writeln!(x, "  <UnitDefinitions>");
-    for u in UNITS {
+    for u in table.units() {
         let _ = writeln!(x, r#"    <Unit name="{}">"#, esc(u.name));
         let mut base = String::new();
         for (name, e) in ["kg", "m", "s", "rad"].iter().zip(u.exponents) {
@@ -166,12 +258,12 @@ fn render_with_guid(table: &VariableTable, guid: &str) -> String {
     let _ = writeln!(
         x,
         r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"/>"#,
-        num(m.start_time),
-        num(m.stop_time),
-        num(m.step_size)
+        num(start_time),
+        num(stop_time),
+        num(step_size)
     );
     let _ = writeln!(x, "  <ModelVariables>");
-    for v in &table.vars {
+    for v in table.variables() {
         let mut attrs = format!(
             r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#,
             esc(&v.name),

@@ -3,12 +3,11 @@
 //! signature in [`PROTOTYPES`], from which [`c_prototypes`] writes C declarations that a test
 //! compiles against the standard's `fmi2FunctionTypes.h` typedefs.
 
-use super::description;
+use super::common::Category;
 use super::ffi::*;
 use super::guard::{Call, Component, guard, send, slice, slice_mut, string};
-use super::instance::{Category, Instance};
 use super::status::{Fmi2Error, Fmi2Res};
-use crate::variables::VariableTable;
+use super::unit::FmuState;
 use std::ffi::{CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -99,10 +98,10 @@ fn instantiate(
     };
     let mut known = Vec::new();
     for m in super::served() {
-        let table = VariableTable::new(m);
-        let g = description::guid(&table);
+        let table = m.table();
+        let g = table.guid();
         if g == guid {
-            let inst = Instance::with_table(&name, table, g, resource.as_deref(), logging_on);
+            let inst = table.instantiate(&name, g, resource.as_deref(), logging_on);
             let mut comp = Component::new(inst, functions.as_ref());
             comp.flush();
             return Box::into_raw(Box::new(comp)).cast::<c_void>();
@@ -225,7 +224,7 @@ exports! {
             } else {
                 // SAFETY: a non-NULL FMU state is one this FMU allocated in fmi2GetFMUstate or
                 // fmi2DeSerializeFMUstate and has not freed (FMI contract).
-                unsafe { *slot.cast::<super::instance::SavedState>() = *saved };
+                unsafe { *slot.cast::<FmuState>() = *saved };
             }
             Ok(Fmi2Res::Ok)
         })
@@ -234,7 +233,7 @@ exports! {
     "fmi2SetFMUstate" => fn fmi2_set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
         guard(c, Call::SetFMUstate, |i| {
             // SAFETY: a non-NULL FMU state is one this FMU allocated and has not freed.
-            let s = unsafe { state.cast::<super::instance::SavedState>().as_ref() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
+            let s = unsafe { state.cast::<FmuState>().as_ref() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
             i.set_state(s)
         })
     }
@@ -244,7 +243,7 @@ exports! {
             // SAFETY: `state` is NULL or points to an fmi2FMUstate (FMI contract).
             if let Some(slot) = unsafe { state.as_mut() } && !slot.is_null() {
                 // SAFETY: allocated by Box::into_raw in this module, freed once, then cleared.
-                drop(unsafe { Box::from_raw(slot.cast::<super::instance::SavedState>()) });
+                drop(unsafe { Box::from_raw(slot.cast::<FmuState>()) });
                 *slot = std::ptr::null_mut();
             }
             Ok(Fmi2Res::Ok)
@@ -254,10 +253,10 @@ exports! {
     "fmi2SerializedFMUstateSize" => fn fmi2_serialized_fmu_state_size(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
         guard(c, Call::SerializedFMUstateSize, |i| {
             // SAFETY: a non-NULL FMU state is one this FMU allocated and has not freed.
-            let s = unsafe { state.cast::<super::instance::SavedState>().as_ref() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
+            let s = unsafe { state.cast::<FmuState>().as_ref() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
             // SAFETY: `size` is NULL or valid for writing (FMI contract).
             let out = unsafe { size.as_mut() }.ok_or_else(|| Fmi2Error::error("argument size is NULL"))?;
-            *out = i.serialize_state(s).len();
+            *out = i.serialize_state(s)?.len();
             Ok(Fmi2Res::Ok)
         })
     }
@@ -265,8 +264,8 @@ exports! {
     "fmi2SerializeFMUstate" => fn fmi2_serialize_fmu_state(c: fmi2Component, state: fmi2FMUstate, serialized_state: *mut fmi2Byte, size: usize) -> fmi2Status {
         guard(c, Call::SerializeFMUstate, |i| {
             // SAFETY: a non-NULL FMU state is one this FMU allocated and has not freed.
-            let s = unsafe { state.cast::<super::instance::SavedState>().as_ref() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
-            let bytes = i.serialize_state(s);
+            let s = unsafe { state.cast::<FmuState>().as_ref() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
+            let bytes = i.serialize_state(s)?;
             if size < bytes.len() {
                 return Err(Fmi2Error::error(format!("buffer of {size} bytes is smaller than the {} bytes of the state", bytes.len())));
             }
@@ -289,7 +288,7 @@ exports! {
                 *slot = Box::into_raw(saved).cast::<c_void>();
             } else {
                 // SAFETY: a non-NULL FMU state is one this FMU allocated and has not freed.
-                unsafe { *slot.cast::<super::instance::SavedState>() = *saved };
+                unsafe { *slot.cast::<FmuState>() = *saved };
             }
             Ok(Fmi2Res::Ok)
         })

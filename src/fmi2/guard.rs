@@ -1,25 +1,26 @@
 //! The one way into an instance from C: null check, state mask, `catch_unwind`, status
 //! mapping, poisoning, and delivery of the queued log records to the importer's logger.
 
+use super::common::{Category, State};
 use super::ffi::*;
-use super::instance::{Category, Instance, State};
 use super::status::{Fmi2Error, Fmi2Res, Severity, to_status};
+use super::unit::Unit;
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-/// What `fmi2Component` points to: the safe instance and the importer's logger.
-#[derive(Debug)]
+/// What `fmi2Component` points to: the safe instance (a mechanism or the bus, see
+/// [`super::unit`]) and the importer's logger.
 pub struct Component {
     logger: fmi2CallbackLogger,
     env: fmi2ComponentEnvironment,
     name_c: CString,
     /// The safe instance.
-    pub inst: Instance,
+    pub inst: Box<dyn Unit>,
 }
 
 impl Component {
     /// Wraps `inst` with the importer's callbacks (copied; `functions` may be NULL).
-    pub fn new(inst: Instance, functions: Option<&fmi2CallbackFunctions>) -> Self {
+    pub fn new(inst: Box<dyn Unit>, functions: Option<&fmi2CallbackFunctions>) -> Self {
         Self {
             logger: functions.and_then(|f| f.logger),
             env: functions.map_or(std::ptr::null_mut(), |f| f.componentEnvironment),
@@ -198,7 +199,7 @@ impl Call {
 /// Runs `f` on the instance behind `c`: see the module docs.
 pub fn guard<F>(c: fmi2Component, call: Call, f: F) -> fmi2Status
 where
-    F: FnOnce(&mut Instance) -> Result<Fmi2Res, Fmi2Error>,
+    F: FnOnce(&mut dyn Unit) -> Result<Fmi2Res, Fmi2Error>,
 {
     if c.is_null() {
         return fmi2Error;
@@ -222,7 +223,7 @@ where
         comp.flush();
         return fmi2Error;
     }
-    let r = catch_unwind(AssertUnwindSafe(|| f(&mut comp.inst)));
+    let r = catch_unwind(AssertUnwindSafe(|| f(comp.inst.as_mut())));
     let status = match r {
         Ok(res) => {
             if let Err(e) = &res {
@@ -306,12 +307,14 @@ pub unsafe fn string(p: *const c_char) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi2::instance::Instance;
     use crate::sim::MechanismKind;
 
     #[test]
     fn a_panic_is_fatal_and_poisons_but_free_still_works() {
         let inst = Instance::new("t", MechanismKind::TripleSle.mechanism(), None, false);
-        let c = Box::into_raw(Box::new(Component::new(inst, None))).cast::<std::ffi::c_void>();
+        let c = Box::into_raw(Box::new(Component::new(Box::new(inst), None)))
+            .cast::<std::ffi::c_void>();
         let s = guard(c, Call::DoStep, |_| panic!("injected"));
         // DoStep is not allowed in Instantiated: the mask answers before the closure runs.
         assert_eq!(s, fmi2Error);

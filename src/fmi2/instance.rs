@@ -36,7 +36,12 @@
 //!   are the same as if they were computed in the step, and a host that reads only `angle` and
 //!   `speed` does not pay for them.
 
-use super::description::{self, LOG_CATEGORIES};
+pub use super::common::{Category, LogRecord, State, TIME_TOLERANCE, parse_file_uri};
+use super::common::{
+    Core, Reader, check_experiment, check_settable, check_step, lookup, open_state, seal_state,
+    state_header, state_rejected,
+};
+use super::description;
 use super::status::{Fmi2Error, Fmi2Res};
 use crate::dynamics::base::BaseMotion;
 use crate::dynamics::forward::{
@@ -46,78 +51,6 @@ use crate::dynamics::integrate::{Point, Segment};
 use crate::sim::{ForwardSettings, Mechanism, Simulation, slot};
 use crate::variables::{Causality, InputSlot, Role, VarType, Variable, VariableTable};
 use nalgebra::Vector3;
-use std::path::PathBuf;
-
-/// The co-simulation states of FMI 2.0 that an instance can be in (StartAndEnd is "no
-/// instance"; we never run steps asynchronously, so StepInProgress and StepCanceled never
-/// happen).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum State {
-    /// After `fmi2Instantiate` or `fmi2Reset`.
-    Instantiated,
-    /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
-    InitializationMode,
-    /// Ready for `fmi2DoStep`.
-    StepComplete,
-    /// After a discarded step (not produced by this FMU, kept for the state mask).
-    StepFailed,
-    /// After `fmi2Terminate`.
-    Terminated,
-    /// After an error that makes the instance unusable except for reset and free.
-    Error,
-    /// Poisoned by a panic: only `fmi2FreeInstance` works.
-    Fatal,
-}
-
-impl State {
-    fn code(self) -> u8 {
-        match self {
-            State::Instantiated => 1,
-            State::InitializationMode => 2,
-            State::StepComplete => 3,
-            State::StepFailed => 4,
-            State::Terminated => 5,
-            State::Error => 6,
-            State::Fatal => 7,
-        }
-    }
-
-    fn from_code(c: u8) -> Option<Self> {
-        Some(match c {
-            1 => State::Instantiated,
-            2 => State::InitializationMode,
-            3 => State::StepComplete,
-            4 => State::StepFailed,
-            5 => State::Terminated,
-            6 => State::Error,
-            _ => return None,
-        })
-    }
-}
-
-/// Log categories, in [`LOG_CATEGORIES`] order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Category {
-    /// `logEvents`.
-    Events = 0,
-    /// `logStatusWarning`.
-    Warning = 1,
-    /// `logStatusDiscard`.
-    Discard = 2,
-    /// `logStatusError`.
-    Error = 3,
-    /// `logStatusFatal`.
-    Fatal = 4,
-}
-
-/// A message waiting to be sent to the importer's logger.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct LogRecord {
-    /// Its category.
-    pub category: Category,
-    /// The text (never used as a format string).
-    pub message: String,
-}
 
 /// The values that make up an FMU state (everything but identity, logging and caches).
 #[derive(Clone, Debug, PartialEq)]
@@ -144,35 +77,19 @@ pub struct SavedState {
     outputs_pending: bool,
 }
 
-/// Relative tolerance on `currentCommunicationPoint` (Reference-FMUs-style `isClose`): the
-/// importer adds its step sizes in its own order, so its time may differ from ours by rounding
-/// (a few ulps per step); 1e-12 · (1 + |t|) allows thousands of ulps and still rejects any time
-/// an importer could mean as different.
-pub const TIME_TOLERANCE: f64 = 1e-12;
-
 /// Serialized-state format version; bump it on any layout change.
 pub const STATE_FORMAT_VERSION: u32 = 2;
-const STATE_MAGIC: &[u8; 8] = b"SCREWFMU";
 
 /// One FMU instance.
 #[derive(Debug)]
 pub struct Instance {
-    name: String,
+    pub(super) core: Core,
     table: VariableTable,
-    guid: String,
-    resource_dir: Option<PathBuf>,
-    log_on: [bool; 5],
-    log: Vec<LogRecord>,
     v: SavedState,
     sim: Option<Simulation>,
     sim_params: Vec<f64>,
     /// The forward-dynamics configuration of `v.fwd` (a cache, rebuilt from the values).
     cfg: Option<ForwardConfig>,
-}
-
-/// Is `name` one of the declared categories?
-fn category_index(name: &str) -> Option<usize> {
-    LOG_CATEGORIES.iter().position(|(n, _)| *n == name)
 }
 
 impl Instance {
@@ -197,31 +114,14 @@ impl Instance {
         resource_location: Option<&str>,
         logging_on: bool,
     ) -> Self {
-        let mut inst = Self {
-            name: name.to_string(),
+        Self {
+            core: Core::new(name, guid, resource_location, logging_on),
             v: Self::start_values(&table),
             table,
-            guid,
-            resource_dir: None,
-            log_on: [logging_on, logging_on, logging_on, true, true],
-            log: Vec::new(),
             sim: None,
             sim_params: Vec::new(),
             cfg: None,
-        };
-        if let Some(loc) = resource_location {
-            match parse_file_uri(loc) {
-                Some(p) => inst.resource_dir = Some(p),
-                None => inst.push_log(
-                    Category::Warning,
-                    format!(
-                        "fmi2Instantiate: fmuResourceLocation {loc:?} is not a file: URI; ignored \
-                         (this FMU needs no resources)"
-                    ),
-                ),
-            }
         }
-        inst
     }
 
     fn start_values(table: &VariableTable) -> SavedState {
@@ -264,12 +164,12 @@ impl Instance {
 
     /// The instance name given at instantiation.
     pub fn name(&self) -> &str {
-        &self.name
+        self.core.name()
     }
 
     /// The GUID of this instance's model description.
     pub fn guid(&self) -> &str {
-        &self.guid
+        self.core.guid()
     }
 
     /// The variable table.
@@ -279,7 +179,7 @@ impl Instance {
 
     /// The decoded resource directory, if a `file:` URI was given.
     pub fn resource_dir(&self) -> Option<&std::path::Path> {
-        self.resource_dir.as_deref()
+        self.core.resource_dir()
     }
 
     /// The current state.
@@ -300,14 +200,12 @@ impl Instance {
 
     /// Queues a message if its category is on.
     pub fn push_log(&mut self, category: Category, message: String) {
-        if self.log_on[category as usize] {
-            self.log.push(LogRecord { category, message });
-        }
+        self.core.push_log(category, message);
     }
 
     /// Takes the queued messages.
     pub fn drain_log(&mut self) -> Vec<LogRecord> {
-        std::mem::take(&mut self.log)
+        self.core.drain_log()
     }
 
     /// `fmi2SetDebugLogging`: no categories switches all of them.
@@ -316,29 +214,7 @@ impl Instance {
         on: bool,
         categories: &[String],
     ) -> Result<Fmi2Res, Fmi2Error> {
-        if categories.is_empty() {
-            self.log_on = [on; 5];
-            return Ok(Fmi2Res::Ok);
-        }
-        let mut idx = Vec::new();
-        for c in categories {
-            match category_index(c) {
-                Some(k) => idx.push(k),
-                None => {
-                    let names: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
-                    return Err(Fmi2Error::error(format!(
-                        "unknown log category {c:?}; the declared ones are {}",
-                        names.join(", ")
-                    )));
-                }
-            }
-        }
-        for k in idx {
-            if let Some(x) = self.log_on.get_mut(k) {
-                *x = on;
-            }
-        }
-        Ok(Fmi2Res::Ok)
+        self.core.set_debug_logging(on, categories)
     }
 
     /// `fmi2SetupExperiment`: the tolerance, when defined, sets the integrator's tolerance in
@@ -349,25 +225,7 @@ impl Instance {
         start: f64,
         stop: Option<f64>,
     ) -> Result<Fmi2Res, Fmi2Error> {
-        if let Some(t) = tolerance
-            && !(t.is_finite() && t > 0.0)
-        {
-            return Err(Fmi2Error::error(format!(
-                "tolerance = {t} must be finite and > 0"
-            )));
-        }
-        if !start.is_finite() {
-            return Err(Fmi2Error::error(format!(
-                "startTime = {start} is not finite"
-            )));
-        }
-        if let Some(s) = stop
-            && !(s.is_finite() && s >= start)
-        {
-            return Err(Fmi2Error::error(format!(
-                "stopTime = {s} must be finite and >= startTime = {start}"
-            )));
-        }
+        check_experiment(tolerance, start, stop)?;
         self.v.fwd.tolerance = tolerance;
         self.v.start_time = start;
         self.v.stop_time = stop;
@@ -588,33 +446,10 @@ impl Instance {
     pub fn do_step(&mut self, tc: f64, h: f64) -> Result<Fmi2Res, Fmi2Error> {
         // Test-only: a way to raise a panic inside an FMI call (see tests/it/fmi2_abi.rs).
         #[cfg(feature = "panic-injection")]
-        if self.name == "panic-injection" {
+        if self.core.name() == "panic-injection" {
             panic!("panic injected for testing");
         }
-        let t = self.v.time;
-        if !tc.is_finite() || (tc - t).abs() > TIME_TOLERANCE * (1.0 + t.abs()) {
-            return Err(Fmi2Error::error(format!(
-                "currentCommunicationPoint = {tc} is not the FMU's time {t}"
-            )));
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Fmi2Error::error(format!(
-                "communicationStepSize = {h} must be finite and > 0"
-            )));
-        }
-        let t_end = tc + h;
-        if !t_end.is_finite() || t_end == tc {
-            return Err(Fmi2Error::error(format!(
-                "communicationStepSize = {h} does not advance the time {tc}"
-            )));
-        }
-        if let Some(stop) = self.v.stop_time
-            && t_end > stop + TIME_TOLERANCE * (1.0 + stop.abs())
-        {
-            return Err(Fmi2Error::error(format!(
-                "the step to {t_end} goes beyond stopTime = {stop}"
-            )));
-        }
+        let t_end = check_step(self.v.time, self.v.stop_time, tc, h)?;
         if self.v.drive_mode == 1 {
             return self.do_step_torque_driven(tc, t_end);
         }
@@ -668,45 +503,12 @@ impl Instance {
     }
 
     fn var(&self, vr: u32, ty: VarType, what: &str) -> Result<&Variable, Fmi2Error> {
-        let v = self.table.get(vr).ok_or_else(|| {
-            Fmi2Error::error(format!("no variable has value reference {vr} ({what})"))
-        })?;
-        if v.ty != ty {
-            return Err(Fmi2Error::error(format!(
-                "value reference {vr} is {} of type {:?}, not {what}",
-                v.name, v.ty
-            )));
-        }
-        Ok(v)
+        lookup(&self.table.vars, vr, ty, what)
     }
 
     /// Whether `v` may be set in the current state (FMI 2.0 co-simulation table).
     fn check_settable(&self, v: &Variable) -> Result<(), Fmi2Error> {
-        let st = self.v.state;
-        let ok = match v.causality {
-            Causality::Parameter => {
-                matches!(st, State::Instantiated | State::InitializationMode)
-            }
-            Causality::Input => matches!(
-                st,
-                State::Instantiated | State::InitializationMode | State::StepComplete
-            ),
-            _ => false,
-        };
-        if ok {
-            Ok(())
-        } else if v.causality == Causality::Parameter {
-            Err(Fmi2Error::error(format!(
-                "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode \
-                 (state is {st:?})",
-                v.name
-            )))
-        } else {
-            Err(Fmi2Error::error(format!(
-                "{} (causality {:?}) cannot be set",
-                v.name, v.causality
-            )))
-        }
+        check_settable(v, self.v.state)
     }
 
     /// `fmi2SetReal`: all or nothing.
@@ -845,17 +647,6 @@ impl Instance {
         Ok(Fmi2Res::Ok)
     }
 
-    /// `fmi2GetBoolean`/`fmi2SetBoolean`/`fmi2GetString`/`fmi2SetString`: the FMU has no such
-    /// variables, so any value reference is unknown.
-    pub fn no_such_type(&self, vrs: &[u32], ty: &str) -> Result<Fmi2Res, Fmi2Error> {
-        match vrs.first() {
-            None => Ok(Fmi2Res::Ok),
-            Some(vr) => Err(Fmi2Error::error(format!(
-                "no {ty} variable has value reference {vr} (this FMU has no {ty} variables)"
-            ))),
-        }
-    }
-
     /// `fmi2GetRealOutputDerivatives`: derivatives of order 1 and 2 of `angle` and `speed`, exact
     /// for the motion over the last step (a quadratic in time).
     pub fn get_output_derivatives(
@@ -930,11 +721,7 @@ impl Instance {
 
     /// `fmi2SerializeFMUstate`: a versioned, GUID-tagged, checksummed byte string.
     pub fn serialize_state(&self, s: &SavedState) -> Vec<u8> {
-        let mut b = Vec::new();
-        b.extend_from_slice(STATE_MAGIC);
-        b.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
-        b.extend_from_slice(&(self.guid.len() as u32).to_le_bytes());
-        b.extend_from_slice(self.guid.as_bytes());
+        let mut b = state_header(STATE_FORMAT_VERSION, self.core.guid());
         b.push(s.state.code());
         b.extend_from_slice(&s.drive_mode.to_le_bytes());
         let f = |b: &mut Vec<u8>, x: f64| b.extend_from_slice(&x.to_bits().to_le_bytes());
@@ -975,42 +762,15 @@ impl Instance {
         f(&mut b, s.latch_energy);
         b.extend_from_slice(&s.events.to_le_bytes());
         b.push(u8::from(s.outputs_pending));
-        let sum = checksum(&b);
-        b.extend_from_slice(&sum.to_le_bytes());
+        seal_state(&mut b);
         b
     }
 
     /// `fmi2DeSerializeFMUstate`: rejects anything not written by [`Instance::serialize_state`]
     /// of this model (magic, version, GUID, sizes, checksum, values).
     pub fn deserialize_state(&self, bytes: &[u8]) -> Result<SavedState, Fmi2Error> {
-        let bad = |why: &str| Fmi2Error::error(format!("serialized FMU state rejected: {why}"));
-        if bytes.len() < 8 + 8 {
-            return Err(bad("too short"));
-        }
-        let (body, sum) = bytes.split_at(bytes.len() - 8);
-        let mut r = Reader { b: body, pos: 0 };
-        if r.take(8).ok_or_else(|| bad("too short"))? != STATE_MAGIC {
-            return Err(bad("not a screwfmu FMU state"));
-        }
-        let version = r.u32().ok_or_else(|| bad("truncated"))?;
-        if version != STATE_FORMAT_VERSION {
-            return Err(bad(&format!(
-                "format version {version}, this FMU reads version {STATE_FORMAT_VERSION}"
-            )));
-        }
-        let glen = r.u32().ok_or_else(|| bad("truncated"))? as usize;
-        let guid = r.take(glen).ok_or_else(|| bad("truncated"))?;
-        if guid != self.guid.as_bytes() {
-            return Err(bad(&format!(
-                "it belongs to the model with GUID {}, this is {}",
-                String::from_utf8_lossy(guid),
-                self.guid
-            )));
-        }
-        let sum_ok = sum.try_into().map(u64::from_le_bytes).ok() == Some(checksum(body));
-        if !sum_ok {
-            return Err(bad("checksum mismatch (corrupted)"));
-        }
+        let bad = state_rejected;
+        let mut r = open_state(bytes, STATE_FORMAT_VERSION, self.core.guid())?;
         let t = || bad("truncated");
         let state = State::from_code(r.u8().ok_or_else(t)?).ok_or_else(|| bad("bad state"))?;
         let drive_mode = r.i32().ok_or_else(t)?;
@@ -1064,7 +824,7 @@ impl Instance {
         let latch_energy = r.f64().ok_or_else(t)?;
         let events = r.i32().ok_or_else(t)?;
         let outputs_pending = r.u8().ok_or_else(t)? != 0;
-        if r.pos != body.len() {
+        if !r.is_done() {
             return Err(bad("trailing bytes"));
         }
         let finite = params
@@ -1255,102 +1015,4 @@ fn decode_forward(r: &mut Reader) -> Option<ForwardState> {
 
 fn rep_singular(inst: &Instance) -> bool {
     inst.sim.as_ref().is_some_and(|s| s.mobility().singular)
-}
-
-fn checksum(b: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &x in b {
-        h ^= u64::from(x);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
-}
-
-struct Reader<'a> {
-    b: &'a [u8],
-    pos: usize,
-}
-
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Option<&'a [u8]> {
-        let end = self.pos.checked_add(n)?;
-        let s = self.b.get(self.pos..end)?;
-        self.pos = end;
-        Some(s)
-    }
-    fn u8(&mut self) -> Option<u8> {
-        self.take(1).and_then(|s| s.first().copied())
-    }
-    fn u32(&mut self) -> Option<u32> {
-        self.take(4)?.try_into().ok().map(u32::from_le_bytes)
-    }
-    fn i32(&mut self) -> Option<i32> {
-        self.take(4)?.try_into().ok().map(i32::from_le_bytes)
-    }
-    fn f64(&mut self) -> Option<f64> {
-        self.take(8)?
-            .try_into()
-            .ok()
-            .map(|a| f64::from_bits(u64::from_le_bytes(a)))
-    }
-}
-
-/// Decodes a `file:` URI (`file:/p`, `file:///p`, `file://localhost/p`; percent-encoded UTF-8;
-/// a trailing slash is kept) into a path. `None` for anything else.
-pub fn parse_file_uri(uri: &str) -> Option<PathBuf> {
-    let rest = uri
-        .get(..5)
-        .filter(|s| s.eq_ignore_ascii_case("file:"))
-        .map(|_| &uri[5..])?;
-    let path = if let Some(after) = rest.strip_prefix("//") {
-        let slash = after.find('/')?;
-        let (host, p) = after.split_at(slash);
-        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-            return None;
-        }
-        p
-    } else if rest.starts_with('/') {
-        rest
-    } else {
-        return None;
-    };
-    let bytes = path.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut k = 0;
-    while k < bytes.len() {
-        let c = bytes[k];
-        if c == b'%' {
-            let hex = bytes.get(k + 1..k + 3)?;
-            let s = std::str::from_utf8(hex).ok()?;
-            out.push(u8::from_str_radix(s, 16).ok()?);
-            k += 3;
-        } else {
-            out.push(c);
-            k += 1;
-        }
-    }
-    String::from_utf8(out).ok().map(PathBuf::from)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn file_uris_of_every_form() {
-        let p = |s: &str| parse_file_uri(s).map(|p| p.to_string_lossy().into_owned());
-        assert_eq!(p("file:///tmp/a b/").as_deref(), Some("/tmp/a b/"));
-        assert_eq!(p("file:/tmp/x").as_deref(), Some("/tmp/x"));
-        assert_eq!(p("file://localhost/tmp/x").as_deref(), Some("/tmp/x"));
-        assert_eq!(
-            p("FILE:///tmp/%C3%A9t%C3%A9%20x").as_deref(),
-            Some("/tmp/été x")
-        );
-        assert_eq!(p("file:///tmp/%zz"), None);
-        assert_eq!(p("file:///tmp/%C3"), None);
-        assert_eq!(p("file://server/share"), None);
-        assert_eq!(p("http://x/y"), None);
-        assert_eq!(p("file:relative"), None);
-        assert_eq!(p(""), None);
-    }
 }

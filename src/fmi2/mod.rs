@@ -4,27 +4,37 @@
 //! - [`exports`]: the 25 common and 9 co-simulation functions, each one line into [`guard`].
 //! - [`guard`]: null check, state mask (the Reference FMUs' table), `catch_unwind`, status
 //!   mapping, poisoning, logging through the importer's logger.
-//! - [`instance`]: the safe state machine; [`status`]: results and their `fmi2Status`.
-//! - [`description`]: `modelDescription.xml` rendered from [`crate::variables`] (pure).
+//! - [`unit`]: what an instance is — the [`unit::Unit`] trait the exports dispatch to, and the
+//!   models a binary serves; [`common`]: what every unit shares (states, log, identity,
+//!   argument checks, the FMU-state envelope).
+//! - [`instance`]: the safe state machine of a mechanism; [`bus_instance`]: of the spacecraft
+//!   bus; [`status`]: results and their `fmi2Status`.
+//! - [`description`]: `modelDescription.xml` rendered from a variable table of
+//!   [`crate::variables`] (pure).
 //!
 //! # Which model a binary is
-//! `fmi2Instantiate` accepts the GUID of every mechanism in [`served`]: all of
-//! [`crate::sim::MechanismKind::ALL`] for an ordinary build (the rlib the tests use can
-//! instantiate either model without rebuilding), or only the one whose `modelIdentifier` was
+//! `fmi2Instantiate` accepts the GUID of every model in [`served`]: all of
+//! [`crate::sim::MechanismKind::ALL`] and the spacecraft bus for an ordinary build (the rlib the
+//! tests use can instantiate any model without rebuilding), or only the one whose
+//! `modelIdentifier` was
 //! given in the environment variable `SCREWFMU_MODEL` at compile time, which is how the
 //! packager builds each FMU's binary (one `--target-dir` per FMU; `SCREWFMU_HOOP_N` chooses
 //! the hoop's N). A binary never accepts a GUID other than those of the descriptions it was
 //! built with.
 #![allow(unsafe_code)]
 
+pub mod bus_instance;
+pub mod common;
 pub mod description;
 pub mod exports;
 pub mod ffi;
 pub mod guard;
 pub mod instance;
 pub mod status;
+pub mod unit;
 
-use crate::sim::{Mechanism, MechanismKind};
+use crate::sim::MechanismKind;
+use unit::Served;
 
 /// The model identifier this binary was built for, if the packager chose one.
 pub const BUILT_FOR: Option<&str> = option_env!("SCREWFMU_MODEL");
@@ -32,16 +42,21 @@ pub const BUILT_FOR: Option<&str> = option_env!("SCREWFMU_MODEL");
 /// N of the double hoop this binary was built for, if the packager chose one (default 12).
 pub const BUILT_FOR_HOOP_N: Option<&str> = option_env!("SCREWFMU_HOOP_N");
 
-/// The mechanisms this binary instantiates (see the module docs).
-pub fn served() -> Vec<Mechanism> {
+/// The models this binary instantiates (see the module docs).
+pub fn served() -> Vec<Served> {
     let with_n = |k: MechanismKind| match (k, BUILT_FOR_HOOP_N.and_then(|s| s.parse().ok())) {
         (MechanismKind::DoubleHoop { .. }, Some(n)) => MechanismKind::DoubleHoop { n },
         _ => k,
     };
     match BUILT_FOR {
+        Some(crate::variables::bus::MODEL_IDENTIFIER) => vec![Served::Bus],
         Some(id) => MechanismKind::from_model_identifier(id)
-            .map(|k| vec![with_n(k).mechanism()])
+            .map(|k| vec![Served::Mechanism(with_n(k).mechanism())])
             .unwrap_or_default(),
-        None => MechanismKind::ALL.iter().map(|k| k.mechanism()).collect(),
+        None => MechanismKind::ALL
+            .iter()
+            .map(|k| Served::Mechanism(k.mechanism()))
+            .chain([Served::Bus])
+            .collect(),
     }
 }

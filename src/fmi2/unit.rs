@@ -1,0 +1,286 @@
+//! What an instance is: the [`Unit`] trait that the exports and the guard dispatch to, and the
+//! models a binary can serve ([`Served`] → [`Table`] → an instance).
+//!
+//! Two units implement it: a mechanism ([`Instance`]: TripleSLE, DoubleHoopTruss) and the
+//! spacecraft bus ([`BusInstance`]). What they share — identity, logging, the state checks of
+//! the guard, the argument checks of `fmi2SetupExperiment` and `fmi2DoStep`, the envelope of a
+//! serialized FMU state — lives in [`super::common`]; the trait's provided methods are the
+//! calls that are the same for every unit. A saved FMU state is an [`FmuState`]: a unit
+//! refuses another unit's state with `fmi2Error`.
+
+use super::bus_instance::{BusInstance, BusSaved};
+use super::common::{Category, Core, LogRecord, State};
+use super::description;
+use super::instance::{Instance, SavedState};
+use super::status::{Fmi2Error, Fmi2Res};
+use crate::sim::Mechanism;
+use crate::variables::VariableTable;
+use crate::variables::bus::{self as busvars, BusTable};
+
+/// A saved FMU state (`fmi2FMUstate` points to one).
+#[derive(Clone, Debug, PartialEq)]
+pub enum FmuState {
+    /// Of a mechanism.
+    Mechanism(Box<SavedState>),
+    /// Of the spacecraft bus.
+    Bus(Box<BusSaved>),
+}
+
+/// The error for an FMU state of another unit.
+pub fn foreign_state() -> Fmi2Error {
+    Fmi2Error::error("the FMU state belongs to another model")
+}
+
+/// One FMU instance as the exports see it: every FMI 2.0 call that takes an instance.
+/// Arguments are Rust values (the guard and the exports convert the C ones); a rejected call
+/// returns `Err` and leaves the instance as it was.
+pub trait Unit {
+    /// Identity and log.
+    fn core(&self) -> &Core;
+    /// Identity and log, mutable.
+    fn core_mut(&mut self) -> &mut Core;
+    /// The state of the FMI state machine.
+    fn state(&self) -> State;
+    /// Marks the instance poisoned (after a caught panic): only `fmi2FreeInstance` remains.
+    fn poison(&mut self);
+
+    /// The instance name.
+    fn name(&self) -> &str {
+        self.core().name()
+    }
+    /// Queues a log message if its category is on.
+    fn push_log(&mut self, category: Category, message: String) {
+        self.core_mut().push_log(category, message);
+    }
+    /// Takes the queued messages.
+    fn drain_log(&mut self) -> Vec<LogRecord> {
+        self.core_mut().drain_log()
+    }
+    /// `fmi2SetDebugLogging`.
+    fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<Fmi2Res, Fmi2Error> {
+        self.core_mut().set_debug_logging(on, categories)
+    }
+    /// `fmi2GetString`/`fmi2SetString` (and the types a unit has no variables of): any value
+    /// reference is unknown.
+    fn no_such_type(&self, vrs: &[u32], ty: &str) -> Result<Fmi2Res, Fmi2Error> {
+        match vrs.first() {
+            None => Ok(Fmi2Res::Ok),
+            Some(vr) => Err(Fmi2Error::error(format!(
+                "no {ty} variable has value reference {vr} (this FMU has no {ty} variables)"
+            ))),
+        }
+    }
+
+    /// `fmi2SetupExperiment`.
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2EnterInitializationMode`.
+    fn enter_initialization_mode(&mut self) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2ExitInitializationMode`.
+    fn exit_initialization_mode(&mut self) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2Terminate`.
+    fn terminate(&mut self) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2Reset`.
+    fn reset(&mut self) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2GetReal`.
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2SetReal` (all or nothing).
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2GetInteger`.
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2SetInteger` (all or nothing).
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2GetBoolean`.
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2SetBoolean` (the values are not needed: no unit has a settable Boolean).
+    fn set_boolean(&mut self, vrs: &[u32]) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2GetRealOutputDerivatives`.
+    fn get_output_derivatives(
+        &self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2DoStep(tc, h)`.
+    fn do_step(&mut self, tc: f64, h: f64) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    fn last_successful_time(&self) -> f64;
+    /// `fmi2GetFMUstate`.
+    fn get_state(&self) -> FmuState;
+    /// `fmi2SetFMUstate`.
+    fn set_state(&mut self, s: &FmuState) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2SerializeFMUstate` (and its size).
+    fn serialize_state(&self, s: &FmuState) -> Result<Vec<u8>, Fmi2Error>;
+    /// `fmi2DeSerializeFMUstate`.
+    fn deserialize_state(&self, bytes: &[u8]) -> Result<FmuState, Fmi2Error>;
+}
+
+impl Unit for Instance {
+    fn core(&self) -> &Core {
+        &self.core
+    }
+    fn core_mut(&mut self) -> &mut Core {
+        &mut self.core
+    }
+    fn state(&self) -> State {
+        Instance::state(self)
+    }
+    fn poison(&mut self) {
+        Instance::poison(self);
+    }
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::setup_experiment(self, tolerance, start, stop)
+    }
+    fn enter_initialization_mode(&mut self) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::enter_initialization_mode(self)
+    }
+    fn exit_initialization_mode(&mut self) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::exit_initialization_mode(self)
+    }
+    fn terminate(&mut self) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::terminate(self)
+    }
+    fn reset(&mut self) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::reset(self)
+    }
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::get_real(self, vrs, out)
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::set_real(self, vrs, values)
+    }
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::get_integer(self, vrs, out)
+    }
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::set_integer(self, vrs, values)
+    }
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::get_boolean(self, vrs, out)
+    }
+    fn set_boolean(&mut self, vrs: &[u32]) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::set_boolean(self, vrs)
+    }
+    fn get_output_derivatives(
+        &self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::get_output_derivatives(self, vrs, orders, out)
+    }
+    fn do_step(&mut self, tc: f64, h: f64) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::do_step(self, tc, h)
+    }
+    fn last_successful_time(&self) -> f64 {
+        Instance::last_successful_time(self)
+    }
+    fn get_state(&self) -> FmuState {
+        FmuState::Mechanism(Box::new(Instance::get_state(self)))
+    }
+    fn set_state(&mut self, s: &FmuState) -> Result<Fmi2Res, Fmi2Error> {
+        match s {
+            FmuState::Mechanism(s) => Instance::set_state(self, s),
+            _ => Err(foreign_state()),
+        }
+    }
+    fn serialize_state(&self, s: &FmuState) -> Result<Vec<u8>, Fmi2Error> {
+        match s {
+            FmuState::Mechanism(s) => Ok(Instance::serialize_state(self, s)),
+            _ => Err(foreign_state()),
+        }
+    }
+    fn deserialize_state(&self, bytes: &[u8]) -> Result<FmuState, Fmi2Error> {
+        Instance::deserialize_state(self, bytes).map(|s| FmuState::Mechanism(Box::new(s)))
+    }
+}
+
+/// A model a binary can serve (see [`super::served`]).
+#[derive(Clone, Debug)]
+pub enum Served {
+    /// A mechanism.
+    Mechanism(Mechanism),
+    /// The spacecraft bus.
+    Bus,
+}
+
+impl Served {
+    /// Its variable table.
+    pub fn table(self) -> Table {
+        match self {
+            Served::Mechanism(m) => Table::Mechanism(Box::new(VariableTable::new(m))),
+            Served::Bus => Table::Bus(BusTable::new()),
+        }
+    }
+}
+
+/// The variable table of a served model: what the description, the GUID and a new instance
+/// are made from.
+#[derive(Clone, Debug)]
+pub enum Table {
+    /// A mechanism's.
+    Mechanism(Box<VariableTable>),
+    /// The bus's.
+    Bus(BusTable),
+}
+
+impl Table {
+    /// `modelIdentifier`.
+    pub fn model_identifier(&self) -> &'static str {
+        match self {
+            Table::Mechanism(t) => t.mechanism.model_identifier,
+            Table::Bus(_) => busvars::MODEL_IDENTIFIER,
+        }
+    }
+
+    /// `modelDescription.xml`.
+    pub fn render(&self) -> String {
+        match self {
+            Table::Mechanism(t) => description::render(t.as_ref()),
+            Table::Bus(t) => description::render(t),
+        }
+    }
+
+    /// The GUID.
+    pub fn guid(&self) -> String {
+        match self {
+            Table::Mechanism(t) => description::guid(t.as_ref()),
+            Table::Bus(t) => description::guid(t),
+        }
+    }
+
+    /// A new instance (state Instantiated) of this table, whose description has `guid`.
+    pub fn instantiate(
+        self,
+        name: &str,
+        guid: String,
+        resource_location: Option<&str>,
+        logging_on: bool,
+    ) -> Box<dyn Unit> {
+        match self {
+            Table::Mechanism(t) => Box::new(Instance::with_table(
+                name,
+                *t,
+                guid,
+                resource_location,
+                logging_on,
+            )),
+            Table::Bus(t) => Box::new(BusInstance::with_table(
+                name,
+                t,
+                guid,
+                resource_location,
+                logging_on,
+            )),
+        }
+    }
+}
