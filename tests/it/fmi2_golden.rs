@@ -331,3 +331,22 @@ fn issue_4_simulation_reproduces_the_spec_check_values() {
         );
     }
 }
+
+#[test]
+fn bus_model_description_is_current() {
+    let table = screwfmu::variables::bus::BusTable::new();
+    let xml = description::render(&table);
+    let path = root()
+        .join("modelDescription")
+        .join(format!("{}.xml", screwfmu::variables::bus::MODEL_IDENTIFIER));
+    if update() {
+        std::fs::write(&path, &xml).unwrap();
+    }
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        committed == xml,
+        "{} is stale: run UPDATE_EXPECT=1 cargo test --test it fmi2_golden",
+        path.display()
+    );
+    assert!(xml.contains(&format!("guid=\"{}\"", description::guid(&table))));
+}
