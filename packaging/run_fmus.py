@@ -31,6 +31,30 @@ def read_inputs(path):
     return sig
 
 
+def plot_bus(res, sig, ident, out):
+    """The spacecraft bus: inputs, angular velocity, attachment point."""
+    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    t = res["time"]
+    for name in ("torque[1]", "force[2]"):
+        axes[0].step(sig["time"], sig[name], where="post", label=name)
+    axes[0].set_ylabel("N m, N")
+    for i in (1, 2, 3):
+        axes[1].plot(t, res[f"omega[{i}]"], label=f"omega[{i}]")
+    axes[1].set_ylabel("rad/s (B)")
+    for i in (1, 2, 3):
+        axes[2].plot(t, res[f"attach.position[{i}]"], label=f"attach.position[{i}]")
+    axes[2].set_ylabel("m (I)")
+    axes[2].set_xlabel("time (s)")
+    for a in axes:
+        a.grid(True)
+        a.legend()
+    fig.suptitle(f"{ident}: torque and force steps through fmpy")
+    fig.tight_layout()
+    for ext in ("svg", "png"):
+        fig.savefig(os.path.join(out, f"{ident}.{ext}"))
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", required=True)
@@ -44,8 +68,12 @@ def main():
         res = simulate_fmu(fmu, fmi_type="CoSimulation", input=sig, output=outputs)
         csv_path = os.path.join(args.out, f"{ident}.csv")
         write_csv(csv_path, res)
-        fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
         t = res["time"]
+        if "angle" not in outputs:
+            plot_bus(res, sig, ident, args.out)
+            print(f"run_fmus: {ident}: {len(res)} points -> {csv_path} (+ .svg, .png)")
+            continue
+        fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
         axes[0].plot(t, res["angle"], label="angle (FMU output)")
         axes[0].plot(sig["time"], sig["angle_in"], "--", label="angle_in (command)")
         axes[0].set_ylabel("rad")

@@ -14,9 +14,8 @@
 
 mod doc;
 
-use screwfmu::fmi2::description;
+use screwfmu::fmi2::unit::{Served, Table};
 use screwfmu::sim::{DEFAULT_HOOP_SIDES, Mechanism, MechanismKind};
-use screwfmu::variables::VariableTable;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -87,11 +86,24 @@ fn mechanisms(o: &FmuOptions) -> Vec<Mechanism> {
         .collect()
 }
 
-/// N of the hoop to build, or None for the other mechanisms.
-fn hoop_n(m: &Mechanism) -> Option<u32> {
-    match m.kind {
-        MechanismKind::DoubleHoop { n } => Some(n),
-        _ => None,
+/// Every FMU to package with these options: the mechanisms and the spacecraft bus.
+fn units(o: &FmuOptions) -> Vec<Table> {
+    mechanisms(o)
+        .into_iter()
+        .map(Served::Mechanism)
+        .chain([Served::Bus])
+        .map(Served::table)
+        .collect()
+}
+
+/// N of the hoop to build, or None for the other units.
+fn hoop_n(t: &Table) -> Option<u32> {
+    match t {
+        Table::Mechanism(m) => match m.mechanism.kind {
+            MechanismKind::DoubleHoop { n } => Some(n),
+            _ => None,
+        },
+        Table::Bus(_) => None,
     }
 }
 
@@ -115,8 +127,8 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
     let out_dir = root().join("target/fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let mut fmus = Vec::new();
-    for mech in mechanisms(o) {
-        let id = mech.model_identifier;
+    for table in units(o) {
+        let id = table.model_identifier();
         let target_dir = root().join("target/fmu-build").join(id);
         println!(
             "xtask: building {id} (release, --target-dir {})",
@@ -136,17 +148,16 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
                 .env("SCREWFMU_MODEL", id)
                 .env(
                     "SCREWFMU_HOOP_N",
-                    hoop_n(&mech).map(|n| n.to_string()).unwrap_or_default(),
+                    hoop_n(&table).map(|n| n.to_string()).unwrap_or_default(),
                 )
                 .env("CARGO_ENCODED_RUSTFLAGS", reproducible_rustflags()),
             &format!("cargo build of {id}"),
         )?;
         let so = target_dir.join("release/libscrewfmu.so");
         let binary = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
-        let table = VariableTable::new(mech.clone());
-        let xml = description::render(&table);
+        let xml = table.render();
         let committed = root().join("modelDescription").join(format!("{id}.xml"));
-        let default_options = hoop_n(&mech).is_none_or(|n| n == DEFAULT_HOOP_SIDES);
+        let default_options = hoop_n(&table).is_none_or(|n| n == DEFAULT_HOOP_SIDES);
         if default_options {
             let on_disk = std::fs::read_to_string(&committed).unwrap_or_default();
             if on_disk != xml {
@@ -156,7 +167,10 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
                 ));
             }
         }
-        let html = doc::index_html(&table)?;
+        let html = match &table {
+            Table::Mechanism(t) => doc::index_html(t)?,
+            Table::Bus(t) => doc::bus_index_html(t),
+        };
         let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
             ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
             (format!("binaries/linux64/{id}.so"), binary, 0o755),
@@ -258,6 +272,10 @@ fn run_main_job() -> Res<()> {
             &out.join(format!("{}_inputs.csv", mech.model_identifier)),
         )?;
     }
+    write_bus_inputs(&out.join(format!(
+        "{}_inputs.csv",
+        screwfmu::variables::bus::MODEL_IDENTIFIER
+    )))?;
     let mut cmd = Command::new(py);
     cmd.arg("packaging/run_fmus.py").arg("--out").arg(&out);
     for f in &fmus {
@@ -285,6 +303,22 @@ fn write_inputs(mech: &Mechanism, path: &Path) -> Res<()> {
         let t = mech.start_time + k as f64 * mech.step_size;
         let (q, qd, qdd) = (mech.scenario)(t);
         s.push_str(&format!("{t:?},{q:?},{qd:?},{qdd:?},0.0\n"));
+    }
+    std::fs::write(path, s).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The bus's input signal for the main job: a torque of 10 N·m about x from t = 1 s to 3 s
+/// and a force of 20 N along y (through the attachment point) from t = 5 s to 6 s, at the
+/// default experiment's output points.
+fn write_bus_inputs(path: &Path) -> Res<()> {
+    let (t0, t1, dt) = screwfmu::variables::bus::DEFAULT_EXPERIMENT;
+    let n = ((t1 - t0) / dt).round() as usize;
+    let mut s = String::from("time,force[1],force[2],force[3],torque[1],torque[2],torque[3]\n");
+    for k in 0..=n {
+        let t = t0 + k as f64 * dt;
+        let tx = if (1.0..3.0).contains(&t) { 10.0 } else { 0.0 };
+        let fy = if (5.0..6.0).contains(&t) { 20.0 } else { 0.0 };
+        s.push_str(&format!("{t:?},0.0,{fy:?},0.0,{tx:?},0.0,0.0\n"));
     }
     std::fs::write(path, s).map_err(|e| format!("{}: {e}", path.display()))
 }

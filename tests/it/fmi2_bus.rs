@@ -186,7 +186,9 @@ fn torque_free_rotation_conserves_kinetic_energy_and_angular_momentum() {
         t = b.run(t, t + 0.1, 0.1);
         let k = b.get("kineticEnergy");
         let h = b.vec3("angularMomentum");
-        worst = worst.max((k - k0).abs() / k0).max((h - h0).norm() / h0.norm());
+        worst = worst
+            .max((k - k0).abs() / k0)
+            .max((h - h0).norm() / h0.norm());
     }
     assert!(worst <= CONSERVATION_TOL, "worst relative drift {worst:e}");
     // It did tumble: ω turned far from its start (an intermediate-axis spin is unstable).
@@ -219,7 +221,11 @@ fn a_constant_torque_about_a_principal_axis_gives_omega_tau_over_i_times_t() {
         assert!(rel(&b.vec3("alpha"), &Vector3::new(a, 0.0, 0.0)) <= EXACT_TOL);
         // attach = (0, 0, 1): a_O = α × attach + ω × (ω × attach) = (0, −α, −ω²).
         let acc = Vector3::new(0.0, -a, -w * w);
-        assert!(rel(&b.vec3("accel"), &acc) <= EXACT_TOL, "{}", b.vec3("accel"));
+        assert!(
+            rel(&b.vec3("accel"), &acc) <= EXACT_TOL,
+            "{}",
+            b.vec3("accel")
+        );
         // θ = ½ α t² about x: RK4 on q̇ = ½ q ⊗ ω(t) with ω linear in t has local error
         // ~ (α t h)⁵, far below rounding.
         let th = 0.5 * a * t * t;
@@ -243,12 +249,7 @@ fn a_constant_force_through_the_centre_of_mass_gives_half_f_over_m_t_squared() {
         t = b.run(t, k as f64 * 0.3, 0.01);
         let z = 0.5 * f / m * t * t;
         assert!(rel(&b.vec3("position"), &Vector3::new(0.0, 0.0, z)) <= EXACT_TOL);
-        assert!(
-            rel(
-                &b.vec3("attach.position"),
-                &Vector3::new(0.0, 0.0, 1.0 + z)
-            ) <= EXACT_TOL
-        );
+        assert!(rel(&b.vec3("attach.position"), &Vector3::new(0.0, 0.0, 1.0 + z)) <= EXACT_TOL);
         let v = Vector3::new(0.0, 0.0, f / m * t);
         assert!(rel(&b.vec3("velocity"), &v) <= EXACT_TOL);
         assert!(rel(&b.vec3("attach.velocity"), &v) <= EXACT_TOL);
@@ -305,7 +306,10 @@ fn alpha_and_accel_match_finite_differences_of_omega_and_attach_velocity() {
     // attach.velocity is in I, accel in B: d/dt v_O = R a_O.
     let fd_accel = (v_p - v_m) / (2.0 * FD_DELTA);
     for i in 0..3 {
-        assert!(close(alpha[i], fd_alpha[i], FD_TOL), "{alpha} vs {fd_alpha}");
+        assert!(
+            close(alpha[i], fd_alpha[i], FD_TOL),
+            "{alpha} vs {fd_alpha}"
+        );
         assert!(
             close((q * accel)[i], fd_accel[i], FD_TOL),
             "{} vs {fd_accel}",
@@ -313,7 +317,10 @@ fn alpha_and_accel_match_finite_differences_of_omega_and_attach_velocity() {
         );
     }
     // Not vacuous: the acceleration is not small compared with what the test resolves.
-    assert!(alpha.norm() > 1e-3 && accel.norm() > 1e-2, "{alpha} {accel}");
+    assert!(
+        alpha.norm() > 1e-3 && accel.norm() > 1e-2,
+        "{alpha} {accel}"
+    );
     // Outputs change only in fmi2DoStep: a new torque shows in alpha after the next step.
     let before = b.vec3("alpha");
     b.set3("torque", [0.0, 0.0, 0.0]);
@@ -465,7 +472,10 @@ fn fmu_state_round_trips_bit_identically_and_rejects_foreign_or_corrupted_states
         assert!(b.last_error().contains("belongs to another model"));
         assert_eq!(b.all_bits(), before);
         assert_eq!(fmi2_set_fmu_state(mc, st2), fmi2Error);
-        assert_eq!(fmi2_serialized_fmu_state_size(mc, st2, &mut msize), fmi2Error);
+        assert_eq!(
+            fmi2_serialized_fmu_state_size(mc, st2, &mut msize),
+            fmi2Error
+        );
         assert_eq!(fmi2_free_fmu_state(mc, &mut ms), fmi2OK);
         fmi2_free_instance(mc);
         assert_eq!(fmi2_free_fmu_state(b.c, &mut st2), fmi2OK);
@@ -565,7 +575,10 @@ fn invalid_parameters_are_refused_at_initialization_by_name() {
 fn the_state_machine_and_the_variables_kinds_are_enforced() {
     let b = Bus::new(&[], false);
     assert_eq!(b.step(0.0, 0.01), fmi2Error);
-    assert_eq!(b.last_error(), "fmi2DoStep: not allowed in state Instantiated");
+    assert_eq!(
+        b.last_error(),
+        "fmi2DoStep: not allowed in state Instantiated"
+    );
     let w = b.vr("omega[1]");
     let mut x = 0.0;
     let mut i = 0;
@@ -618,13 +631,23 @@ fn the_state_machine_and_the_variables_kinds_are_enforced() {
 fn instantiate_checks_the_guid_and_the_binary_serves_the_bus_next_to_the_mechanisms() {
     let log: Box<Captured> = Box::default();
     let cb = callbacks(&log);
-    let c = instantiate(&Api::rlib(), "{00000000-0000-0000-0000-000000000000}", Some(&cb));
+    let c = instantiate(
+        &Api::rlib(),
+        "{00000000-0000-0000-0000-000000000000}",
+        Some(&cb),
+    );
     assert!(c.is_null());
     let msg = log.lock().unwrap().pop().unwrap().2;
-    assert!(msg.contains("does not match") && msg.contains(&guid()), "{msg}");
+    assert!(
+        msg.contains("does not match") && msg.contains(&guid()),
+        "{msg}"
+    );
     // Its GUID is none of the mechanisms'.
     for k in MechanismKind::ALL {
-        assert_ne!(description::guid(&VariableTable::new(k.mechanism())), guid());
+        assert_ne!(
+            description::guid(&VariableTable::new(k.mechanism())),
+            guid()
+        );
     }
     let name = CString::new("x").unwrap();
     let g = CString::new(guid()).unwrap();
@@ -667,7 +690,15 @@ fn an_injected_panic_is_fatal_for_that_bus_instance_only() {
     let other = Bus::new(&[], true);
     // SAFETY: valid arguments; the instance is freed once.
     unsafe {
-        let c = fmi2_instantiate(name.as_ptr(), fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0);
+        let c = fmi2_instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            g.as_ptr(),
+            null(),
+            &cb,
+            0,
+            0,
+        );
         assert_eq!(fmi2_setup_experiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(fmi2_enter_initialization_mode(c), fmi2OK);
         assert_eq!(fmi2_exit_initialization_mode(c), fmi2OK);

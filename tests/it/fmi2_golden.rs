@@ -336,9 +336,10 @@ fn issue_4_simulation_reproduces_the_spec_check_values() {
 fn bus_model_description_is_current() {
     let table = screwfmu::variables::bus::BusTable::new();
     let xml = description::render(&table);
-    let path = root()
-        .join("modelDescription")
-        .join(format!("{}.xml", screwfmu::variables::bus::MODEL_IDENTIFIER));
+    let path = root().join("modelDescription").join(format!(
+        "{}.xml",
+        screwfmu::variables::bus::MODEL_IDENTIFIER
+    ));
     if update() {
         std::fs::write(&path, &xml).unwrap();
     }
