@@ -3,6 +3,8 @@
 //! 120 s spring deployment at 10 ms steps (goal < 50 ms), a 33-minute one (goal < 0.5 s), and
 //! the triple-SLE under 2 N·m for 1 s at 1 ms steps (goal < 4 ms, |β error| ≤ 2e-9 rad).
 //!
+//! SpacecraftBus.fmu (issue 6): one step with every output read, at h = 1 ms and 10 ms.
+//!
 //! `cargo bench --bench fmi2_step`. Uses the packaged `target/fmu/<id>.fmu` binary (loaded with
 //! libloading, as an importer does) when it exists, else the rlib's exports.
 
@@ -349,5 +351,85 @@ fn torque(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench, engine, torque);
+/// SpacecraftBus.fmu: `fmi2SetReal` of the 6 inputs + `fmi2DoStep` + `fmi2GetReal` of the 32
+/// outputs, at h = 1 ms (one RK4 substep) and h = 10 ms (ten).
+fn bus(c: &mut Criterion) {
+    use screwfmu::variables::bus::BusTable;
+    let id = screwfmu::variables::bus::MODEL_IDENTIFIER;
+    let (_lib, f, what) = load(id);
+    eprintln!("fmi2_step: {id}: using the {what}");
+    let table = BusTable::new();
+    let guid = CString::new(description::guid(&table)).unwrap();
+    let name = CString::new("bench").unwrap();
+    let outs: Vec<u32> = table
+        .vars
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.vr)
+        .collect();
+    let inputs: Vec<u32> = [
+        "force[1]",
+        "force[2]",
+        "force[3]",
+        "torque[1]",
+        "torque[2]",
+        "torque[3]",
+    ]
+    .iter()
+    .map(|n| table.by_name(n).unwrap().vr)
+    .collect();
+    let omega0 = [
+        table.by_name("omega_start[1]").unwrap().vr,
+        table.by_name("omega_start[3]").unwrap().vr,
+    ];
+    let mut out = vec![0.0; outs.len()];
+    let mut g = c.benchmark_group("SpacecraftBus");
+    for h in [1e-3, 1e-2] {
+        // SAFETY: the FMI calling sequence with valid arguments; the instance is freed.
+        unsafe {
+            let comp = (f.inst)(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                null(),
+                null(),
+                0,
+                0,
+            );
+            assert!(!comp.is_null());
+            assert_eq!(
+                (f.set)(comp, omega0.as_ptr(), 2, [0.1, -0.2].as_ptr()),
+                fmi2OK
+            );
+            assert_eq!((f.setup)(comp, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!((f.enter)(comp), fmi2OK);
+            assert_eq!((f.exit)(comp), fmi2OK);
+            let mut k: u64 = 0;
+            g.bench_function(
+                format!(
+                    "set 6 inputs + fmi2DoStep(h = {} ms) + get {} outputs",
+                    h * 1e3,
+                    outs.len()
+                ),
+                |b| {
+                    b.iter(|| {
+                        let t = k as f64 * h;
+                        let s = (0.3 * t).sin();
+                        let load = [10.0 * s, 2.0, -s, 0.5, s, 0.1];
+                        (f.set)(comp, inputs.as_ptr(), 6, load.as_ptr());
+                        let st = (f.step)(comp, t, (k + 1) as f64 * h - t, 1);
+                        assert_eq!(st, fmi2OK);
+                        (f.get)(comp, outs.as_ptr(), outs.len(), out.as_mut_ptr());
+                        k += 1;
+                        std::hint::black_box(out[3])
+                    })
+                },
+            );
+            (f.free)(comp);
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench, engine, torque, bus);
 criterion_main!(benches);

@@ -1,0 +1,179 @@
+"""SpacecraftBus.fmu through fmpy (an independent FMI 2.0 importer).
+
+Run after `cargo xtask fmu` (the xtask test does it first): `pytest tests/python -q -k bus`.
+The analytic answers: a constant torque tau about the principal axis x of a bus at rest gives
+omega_x = tau / I_xx * t and a rotation angle tau / (2 I_xx) * t^2 about x; RK4 is exact for the
+first, and its error on the second (~ (omega h)^5 per 1 ms substep) is far below rounding.
+"""
+
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+ROOT = Path(__file__).resolve().parents[2]
+IDENT = "SpacecraftBus"
+# RK4 exact for omega (constant right-hand side), only the rounding of a thousand substeps.
+EXACT_TOL = 1e-12
+# The rotation angle: RK4's error far below rounding; 1e-12 rad.
+ANGLE_TOL = 1e-12
+
+
+@pytest.fixture(scope="module")
+def fmu_path():
+    path = ROOT / "target" / "fmu" / f"{IDENT}.fmu"
+    if not path.exists():
+        pytest.fail(f"{path} missing: run `cargo xtask fmu` first")
+    return str(path)
+
+
+@pytest.fixture(scope="module")
+def md(fmu_path):
+    return read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="module")
+def unzipdir(fmu_path, tmp_path_factory):
+    return extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp(IDENT)))
+
+
+def test_validate_fmu_reports_no_problem(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_fmutool_check(fmu_path):
+    tool = Path(sys.executable).parent / "fmutool"
+    r = subprocess.run([str(tool), "-input", fmu_path, "-check"], capture_output=True, text=True, timeout=120)
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out
+    assert "compliant with FMI-2.0" in out and "No semantic error" in out, out
+
+
+def test_zip_holds_the_committed_description(fmu_path):
+    with zipfile.ZipFile(fmu_path) as z:
+        names = z.namelist()
+        assert names == sorted(names)
+        assert set(names) == {"modelDescription.xml", f"binaries/linux64/{IDENT}.so", "documentation/index.html"}
+        assert z.read("modelDescription.xml").decode() == (ROOT / "modelDescription" / f"{IDENT}.xml").read_text()
+
+
+def test_the_contract_variables(md):
+    v = {x.name: x for x in md.modelVariables}
+    assert float(v["mass"].start) == 1000.0
+    assert [float(v[f"inertia[{i}]"].start) for i in range(1, 7)] == [800.0, 900.0, 600.0, 0.0, 0.0, 0.0]
+    assert [float(v[f"attach[{i}]"].start) for i in range(1, 4)] == [0.0, 0.0, 1.0]
+    for g, unit in [("force", "N"), ("torque", "N.m")]:
+        for i in range(1, 4):
+            assert v[f"{g}[{i}]"].causality == "input" and v[f"{g}[{i}]"].unit == unit
+    for name, unit in [("omega", "rad/s"), ("alpha", "rad/s2"), ("accel", "m/s2"), ("attach.velocity", "m/s")]:
+        assert v[f"{name}[1]"].causality == "output" and v[f"{name}[1]"].unit == unit
+    assert v["quaternion[4]"].causality == "output"
+    assert v["kineticEnergy"].unit == "J"
+    assert md.coSimulation.modelIdentifier == IDENT
+
+
+def test_default_experiment_stays_at_rest(fmu_path, md):
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    r = simulate_fmu(fmu_path, fmi_type="CoSimulation", output=outputs)
+    assert r["time"][0] == 0.0 and abs(r["time"][-1] - 10.0) < 1e-12
+    assert len(r) == 1001
+    for name in outputs:
+        want = 1.0 if name in ("quaternion[1]", "attach.position[3]") else 0.0
+        assert np.all(r[name] == want), name
+
+
+def test_a_torque_step_matches_the_analytic_answer(fmu_path):
+    tau, ixx = 10.0, 800.0
+    # A step between two output points (fmpy reads a repeated time as a discontinuity): the
+    # input is 0 at the communication point t = 1.0 and tau from t = 1.01 on, held over each
+    # step, so the torque acts from t_on = 1.01.
+    t_on = 1.01
+    sig = np.zeros(4, dtype=[("time", np.float64), ("torque[1]", np.float64)])
+    sig["time"] = [0.0, 1.005, 1.005, 10.0]
+    sig["torque[1]"] = [0.0, 0.0, tau, tau]
+    r = simulate_fmu(
+        fmu_path,
+        fmi_type="CoSimulation",
+        input=sig,
+        stop_time=3.0,
+        output_interval=0.01,
+        output=["omega[1]", "omega[2]", "omega[3]", "alpha[1]", "quaternion[1]", "quaternion[2]"],
+    )
+    time = r["time"]
+    a = tau / ixx
+    on = np.clip(time - t_on, 0.0, None)
+    assert np.allclose(r["omega[1]"], a * on, rtol=0, atol=EXACT_TOL), np.max(np.abs(r["omega[1]"] - a * on))
+    assert np.all(r["omega[2]"] == 0.0) and np.all(r["omega[3]"] == 0.0)
+    # alpha at t is under the input held over the step that ended at t.
+    after = time > t_on + 1e-9
+    assert np.allclose(r["alpha[1]"][after], a, rtol=1e-15, atol=0)
+    assert np.all(r["alpha[1]"][~after] == 0.0)
+    theta = 2.0 * np.arctan2(r["quaternion[2]"], r["quaternion[1]"])
+    assert np.allclose(theta, 0.5 * a * on**2, rtol=0, atol=ANGLE_TOL), np.max(np.abs(theta - 0.5 * a * on**2))
+    assert theta[-1] > 0.02  # not vacuous: 0.5 * 0.0125 * 1.99^2 = 0.0248 rad at 3 s
+
+
+def test_fmu_state_and_reset_through_fmpy(md, unzipdir):
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    outs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
+
+    def run(fmu, k0, n):
+        res = []
+        for k in range(k0, k0 + n):
+            fmu.setReal([vr["torque[2]"], vr["force[1]"]], [np.sin(0.1 * k), 3.0])
+            fmu.doStep(k * 0.01, 0.01)
+            res.extend(fmu.getReal(outs))
+        return np.array(res)
+
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=IDENT, instanceName="state")
+    fmu.instantiate()
+    fmu.setReal([vr["omega_start[3]"]], [0.2])
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    run(fmu, 0, 30)
+    state = fmu.getFMUstate()
+    blob = fmu.serializeFMUstate(state)
+    expected = run(fmu, 30, 30)
+    fmu.setFMUstate(state)
+    assert np.array_equal(run(fmu, 30, 30), expected)
+    fmu.freeFMUstate(state)
+    fmu.reset()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    assert fmu.getReal([vr["omega[3]"]]) == [0.0]
+    fmu.freeInstance()
+    fresh = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=IDENT, instanceName="fresh")
+    fresh.instantiate()
+    st = fresh.deSerializeFMUstate(blob)
+    fresh.setFMUstate(st)
+    fresh.freeFMUstate(st)
+    assert np.array_equal(run(fresh, 30, 30), expected)
+    fresh.freeInstance()
+
+
+def test_a_nan_input_is_an_error_and_changes_nothing(md, unzipdir):
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=IDENT, instanceName="nan")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.setReal([vr["torque[1]"]], [1.0])
+    fmu.doStep(0.0, 0.1)
+    before = fmu.getReal([vr["omega[1]"], vr["torque[1]"]])
+    for x in [float("nan"), float("inf")]:
+        with pytest.raises(Exception) as e:
+            fmu.setReal([vr["torque[1]"]], [x])
+        assert getattr(e.value, "status", None) == 3
+    assert fmu.getReal([vr["omega[1]"], vr["torque[1]"]]) == before
+    fmu.doStep(0.1, 0.1)
+    fmu.terminate()
+    fmu.freeInstance()
