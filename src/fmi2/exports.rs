@@ -302,7 +302,7 @@ exports! {
     /// inputs carry their own rate and acceleration).
     "fmi2SetRealInputDerivatives" => fn fmi2_set_real_input_derivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status {
         let _ = (vr, nvr, order, value);
-        guard(c, Call::SetRealInputDerivatives, |_| status_of(Err(Fmi2Error::error("not supported (canInterpolateInputs=\"false\"); set speed_in and accel_in instead"))))
+        guard(c, Call::SetRealInputDerivatives, |_| status_of(Err(Fmi2Error::error("not supported (canInterpolateInputs=\"false\"): inputs are held over each step; a mechanism's motion inputs carry their own rate and acceleration (speed_in, accel_in)"))))
     }
     /// `fmi2GetRealOutputDerivatives` of `angle` and `speed`, orders 1 and 2.
     "fmi2GetRealOutputDerivatives" => fn fmi2_get_real_output_derivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *mut fmi2Real) -> fmi2Status {

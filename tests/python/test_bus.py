@@ -90,10 +90,10 @@ def test_default_experiment_stays_at_rest(fmu_path, md):
 
 def test_a_torque_step_matches_the_analytic_answer(fmu_path):
     tau, ixx = 10.0, 800.0
-    # A step between two output points (fmpy reads a repeated time as a discontinuity): the
-    # input is 0 at the communication point t = 1.0 and tau from t = 1.01 on, held over each
-    # step, so the torque acts from t_on = 1.01.
-    t_on = 1.01
+    # A step at t_on between two output points: fmpy makes t_on a communication point of its
+    # own (a repeated time is a discontinuity) and sets the value after it there, so the
+    # torque acts from t_on, held over each step.
+    t_on = 1.005
     sig = np.zeros(4, dtype=[("time", np.float64), ("torque[1]", np.float64)])
     sig["time"] = [0.0, 1.005, 1.005, 10.0]
     sig["torque[1]"] = [0.0, 0.0, tau, tau]
