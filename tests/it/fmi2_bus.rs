@@ -360,6 +360,38 @@ fn the_start_inputs_give_alpha_and_accel_at_initialization() {
 }
 
 #[test]
+fn products_of_inertia_are_the_tensor_elements_xy_yz_zx() {
+    let w = Vector3::new(0.1, -0.2, 0.3);
+    let b = Bus::new(
+        &[
+            ("inertia[4]", 30.0),
+            ("inertia[5]", -20.0),
+            ("inertia[6]", 10.0),
+            ("omega_start[1]", w.x),
+            ("omega_start[2]", w.y),
+            ("omega_start[3]", w.z),
+            ("torque[1]", 1.0),
+            ("torque[2]", 2.0),
+            ("torque[3]", 3.0),
+        ],
+        true,
+    );
+    #[rustfmt::skip]
+    let i = Matrix3::new(
+        800.0, 30.0, 10.0,
+        30.0, 900.0, -20.0,
+        10.0, -20.0, 600.0,
+    );
+    let tau = Vector3::new(1.0, 2.0, 3.0);
+    let alpha = i.try_inverse().unwrap() * (tau - w.cross(&(i * w)));
+    // One matrix inversion and a few products apart: rounding, 1e-14.
+    assert!(rel(&b.vec3("alpha"), &alpha) <= 1e-14, "{}", b.vec3("alpha"));
+    let k = 0.5 * w.dot(&(i * w));
+    assert!((b.get("kineticEnergy") - k).abs() <= 1e-15 * k);
+    assert!(rel(&b.vec3("angularMomentum"), &(i * w)) <= 1e-15);
+}
+
+#[test]
 fn results_do_not_depend_on_the_communication_step() {
     let run = |h: f64| {
         let b = Bus::new(GENERAL, true);
