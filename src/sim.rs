@@ -25,6 +25,11 @@
 //! - `velocity` (m/s) and `acceleration` (m/s²): of the centre of mass;
 //! - `omega` (rad/s) and `alpha` (rad/s²): the body's angular velocity and acceleration.
 //!
+//! Then the coupling block of SPEC §4 ([`COUPLING_QUANTITIES`] and the mechanism's two
+//! deployment measures): base wrench, mass properties and their rates, momenta, in the base
+//! frame B. On a moving base ([`Simulation::evaluate_moving`]) the kinematic outputs are
+//! relative to B, and the torque and the base wrench include the base's inertial loads.
+//!
 //! ```
 //! use screwfmu::sim::{MechanismKind, Simulation};
 //! let mech = MechanismKind::TripleSle.mechanism();
@@ -36,6 +41,7 @@
 //! ```
 
 use crate::dynamics;
+use crate::dynamics::base::{self, BaseMotion, MassProperties};
 use crate::dynamics::forward::{
     self, Coordinate, DriveInputs, DriveModel, EndStops, Event, ForwardConfig, ForwardError,
     ForwardState, StopMode,
@@ -47,7 +53,7 @@ use crate::mechanisms::double_hoop::{
     self, DoubleHoopParams, Part, fast::FastPath, fast::MotionError,
 };
 use crate::mechanisms::sle3;
-use crate::model::{BuildError, Data, Model};
+use crate::model::{BuildError, Data, Model, Placement};
 use nalgebra::Vector3;
 
 /// What a parameter influences, so that the model structure can state exact dependencies.
@@ -131,6 +137,17 @@ impl MechanismKind {
                 step_size: 0.01,
                 scenario: sle3::default_scenario,
                 sketch: SLE3_SKETCH,
+                measures: [
+                    (
+                        "triangle.side",
+                        "Side of the equilateral triangle of hub centres, 2 l1 + 2 l sin(beta)",
+                    ),
+                    (
+                        "triangle.height",
+                        "Height between the bottom and the top hubs, 2 l cos(beta)",
+                    ),
+                ],
+                measure: |p, _| sle3::triangle(p),
             },
             MechanismKind::DoubleHoop { n } => {
                 let p = DoubleHoopParams {
@@ -160,6 +177,19 @@ impl MechanismKind {
                     step_size: 1.0,
                     scenario: double_hoop::default_scenario,
                     sketch: HOOP_SKETCH,
+                    measures: [
+                        (
+                            "aperture.diameter",
+                            "Aperture diameter: diameter 2 R_out of the circle through the outer \
+                             node centres",
+                        ),
+                        (
+                            "aperture.height",
+                            "Height of the hoop: outer top node above outer bottom node, \
+                             2 L cos(theta/2)",
+                        ),
+                    ],
+                    measure: double_hoop::aperture,
                 }
             }
         }
@@ -201,6 +231,10 @@ pub struct Mechanism {
     pub scenario: fn(f64) -> (f64, f64, f64),
     /// An ASCII sketch of the mechanism (documentation).
     pub sketch: &'static str,
+    /// The two deployment measures (SPEC §4 outputs): name and description.
+    pub measures: [(&'static str, &'static str); 2],
+    /// Computes the deployment measures (m) from a placement of the mechanism.
+    pub measure: fn(&Placement, usize) -> (f64, f64),
 }
 
 impl Mechanism {
@@ -838,6 +872,81 @@ pub const BODY_QUANTITIES: [BodyQuantity; 6] = [
 /// Values per body in the output layout (sum of [`BODY_QUANTITIES`] lengths).
 pub const PER_BODY: usize = 19;
 
+/// The coupling outputs of SPEC §4, in layout order after the bodies: in the base frame B,
+/// about its origin, SI units (see [`crate::dynamics::base`]). The mechanism's two deployment
+/// measures ([`Mechanism::measures`]) follow them.
+pub const COUPLING_QUANTITIES: [BodyQuantity; 9] = [
+    BodyQuantity {
+        name: "base.force",
+        len: 3,
+        unit: "N",
+        order: 2,
+        description: "force the mechanism exerts on the base, base frame B",
+    },
+    BodyQuantity {
+        name: "base.torque",
+        len: 3,
+        unit: "N.m",
+        order: 2,
+        description: "torque about B's origin the mechanism exerts on the base, base frame B",
+    },
+    BodyQuantity {
+        name: "mass",
+        len: 1,
+        unit: "kg",
+        order: 0,
+        description: "mass of the mechanism (every body but the base)",
+    },
+    BodyQuantity {
+        name: "com",
+        len: 3,
+        unit: "m",
+        order: 0,
+        description: "centre of mass of the mechanism, base frame B",
+    },
+    BodyQuantity {
+        name: "comRate",
+        len: 3,
+        unit: "m/s",
+        order: 1,
+        description: "rate of the centre of mass relative to B, base frame B",
+    },
+    BodyQuantity {
+        name: "inertia",
+        len: 6,
+        unit: "kg.m2",
+        order: 0,
+        description: "inertia tensor of the mechanism about B's origin, base frame B, elements \
+                      (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus \
+                      sign)",
+    },
+    BodyQuantity {
+        name: "inertiaRate",
+        len: 6,
+        unit: "kg.m2/s",
+        order: 1,
+        description: "rate of the inertia tensor relative to B, elements as inertia",
+    },
+    BodyQuantity {
+        name: "momentum",
+        len: 3,
+        unit: "kg.m/s",
+        order: 1,
+        description: "linear momentum of the mechanism relative to B, base frame B",
+    },
+    BodyQuantity {
+        name: "angularMomentum",
+        len: 3,
+        unit: "N.m.s",
+        order: 1,
+        description: "angular momentum of the mechanism about B's origin relative to B, base \
+                      frame B",
+    },
+];
+
+/// Values of the coupling block: [`COUPLING_QUANTITIES`] then the two deployment measures.
+pub const COUPLING_LEN: usize = 33;
+
 /// Slots of the drive quantities at the start of the output layout.
 pub mod slot {
     /// Drive angle (rad).
@@ -866,7 +975,19 @@ pub struct OutputLayout {
 impl OutputLayout {
     /// Total number of output values.
     pub fn len(&self) -> usize {
+        slot::DRIVE_SLOTS + PER_BODY * self.bodies + COUPLING_LEN
+    }
+
+    /// First slot of the coupling block ([`COUPLING_QUANTITIES`], then the measures).
+    pub fn coupling_start(&self) -> usize {
         slot::DRIVE_SLOTS + PER_BODY * self.bodies
+    }
+
+    /// Slot of component `i` (0-based) of coupling quantity `q` (index into
+    /// [`COUPLING_QUANTITIES`]; `q = COUPLING_QUANTITIES.len()` is the measures).
+    pub fn coupling_slot(&self, q: usize, i: usize) -> usize {
+        let offset: usize = COUPLING_QUANTITIES.iter().take(q).map(|x| x.len).sum();
+        self.coupling_start() + offset + i
     }
 
     /// Whether the layout is empty (never: the drive slots are always there).
@@ -923,6 +1044,8 @@ pub struct Simulation {
     data: Data,
     mobility: MobilityReport,
     evaluator: Evaluator,
+    measure: fn(&Placement, usize) -> (f64, f64),
+    sides: usize,
 }
 
 impl Simulation {
@@ -943,11 +1066,17 @@ impl Simulation {
         }
         let mobility = kinematics::mobility(&model, &data, q0);
         data.q = f64::NAN;
+        let sides = match mech.kind {
+            MechanismKind::DoubleHoop { n } => n as usize,
+            MechanismKind::TripleSle => 3,
+        };
         let mut sim = Self {
             model,
             data,
             mobility,
             evaluator,
+            measure: mech.measure,
+            sides,
         };
         // Leave the workspace at q0 when it is regular; a singular q0 is reported when a motion
         // state there is evaluated.
@@ -980,11 +1109,30 @@ impl Simulation {
     }
 
     /// Evaluates every output at drive angle `q` (rad), rate `qd` (rad/s) and acceleration
-    /// `qdd` (rad/s²) into `out` (length [`OutputLayout::len`]). On error `out` is unchanged.
+    /// `qdd` (rad/s²) on a fixed base into `out` (length [`OutputLayout::len`]). On error `out`
+    /// is unchanged.
     pub fn evaluate(&mut self, q: f64, qd: f64, qdd: f64, out: &mut [f64]) -> Result<(), SimError> {
+        self.evaluate_moving(q, qd, qdd, &BaseMotion::default(), out)
+    }
+
+    /// As [`Simulation::evaluate`] on a base moving with `base` (SPEC §4): the torque and the
+    /// base wrench include the inertial loads of the base's motion; the kinematic outputs and
+    /// the kinetic energy are relative to the base frame B. A zero `base` gives the fixed-base
+    /// outputs bit for bit.
+    pub fn evaluate_moving(
+        &mut self,
+        q: f64,
+        qd: f64,
+        qdd: f64,
+        base: &BaseMotion,
+        out: &mut [f64],
+    ) -> Result<(), SimError> {
         finite("angle", q)?;
         finite("speed", qd)?;
         finite("accel", qdd)?;
+        for v in base.omega.iter().chain(&base.alpha).chain(&base.accel) {
+            finite("base motion", *v)?;
+        }
         if out.len() != self.layout().len() {
             return Err(SimError::ParameterCount {
                 expected: self.layout().len(),
@@ -996,7 +1144,11 @@ impl Simulation {
         // The equation of motion T = m q̈ + c q̇² + g (the same torque as the Newton–Euler sum of
         // `dynamics::inverse_dynamics`, in one pass), and K = ½ m q̇².
         let eom = dynamics::eom_terms(model, data);
-        let torque = eom.torque(qd, qdd);
+        let torque = if base.is_zero() {
+            eom.torque(qd, qdd)
+        } else {
+            base::inverse_dynamics_moving(model, data, qd, qdd, base)
+        };
         let kinetic = 0.5 * eom.m * qd * qd;
         let potential = dynamics::potential_energy(model, data);
         for (what, v) in [
@@ -1006,8 +1158,17 @@ impl Simulation {
         ] {
             finite(what, v)?;
         }
+        let coupling = self.coupling(qd, qdd, base);
+        if let Some(v) = coupling.iter().find(|v| !v.is_finite()) {
+            return Err(SimError::NonFinite {
+                what: "coupling output",
+                value: *v,
+            });
+        }
         let drive = [q, qd, qdd, torque, kinetic, potential];
-        let (head, bodies) = out.split_at_mut(slot::DRIVE_SLOTS);
+        let (head, rest) = out.split_at_mut(slot::DRIVE_SLOTS);
+        let (bodies, tail) = rest.split_at_mut(PER_BODY * model.nbodies());
+        tail.copy_from_slice(&coupling);
         head.copy_from_slice(&drive);
         for (k, chunk) in bodies.chunks_exact_mut(PER_BODY).enumerate() {
             let b = BodyId(k as u32);
@@ -1030,51 +1191,52 @@ impl Simulation {
         Ok(())
     }
 
-    /// A torque-driven state at time `t0`, angle `q0` (rad) and rate `qd0` (rad/s), under a
-    /// constant `torque` (N·m) until the next change (see [`forward`]).
+    /// The coupling block of the outputs (SPEC §4) at the workspace's angle: base wrench, mass
+    /// properties, momenta, deployment measures, in [`COUPLING_QUANTITIES`] order.
+    fn coupling(&self, qd: f64, qdd: f64, base: &BaseMotion) -> [f64; COUPLING_LEN] {
+        let (model, data) = (&self.model, &self.data);
+        let w = base::base_wrench(model, data, qd, qdd, base);
+        let mp = base::mass_properties(model, data, qd);
+        let (f, n) = (w.force(), w.moment());
+        let (c, cr, p, h) = (mp.com, mp.com_rate, mp.momentum, mp.angular_momentum);
+        let i6 = MassProperties::inertia6(&mp.inertia);
+        let ir6 = MassProperties::inertia6(&mp.inertia_rate);
+        let (m1, m2) = (self.measure)(&data.placement, self.sides);
+        [
+            f.x, f.y, f.z, n.x, n.y, n.z, mp.mass, c.x, c.y, c.z, cr.x, cr.y, cr.z, i6[0], i6[1],
+            i6[2], i6[3], i6[4], i6[5], ir6[0], ir6[1], ir6[2], ir6[3], ir6[4], ir6[5], p.x, p.y,
+            p.z, h.x, h.y, h.z, m1, m2,
+        ]
+    }
+
+    /// A torque-driven state at time `t0`, angle `q0` (rad) and rate `qd0` (rad/s), under
+    /// `inputs` (torque and base motion) held constant until the next change (see [`forward`]).
     pub fn forward_start(
         &mut self,
         cfg: &ForwardConfig,
         t0: f64,
         q0: f64,
         qd0: f64,
-        torque: f64,
+        inputs: DriveInputs,
     ) -> Result<ForwardState, SimError> {
         let kin = self.evaluator.as_kinematics();
-        let r = ForwardState::new(
-            &self.model,
-            &mut self.data,
-            kin,
-            cfg,
-            t0,
-            q0,
-            qd0,
-            DriveInputs::torque(torque),
-        );
+        let r = ForwardState::new(&self.model, &mut self.data, kin, cfg, t0, q0, qd0, inputs);
         // NOTE: the integrator leaves the workspace at its last stage; drop the cache.
         self.data.q = f64::NAN;
         Ok(r?)
     }
 
-    /// Advances `state` to `t1` under a constant `torque` (N·m): the events passed. On error
+    /// Advances `state` to `t1` under `inputs` held constant: the events passed. On error
     /// `state` is unchanged.
     pub fn forward_advance(
         &mut self,
         cfg: &ForwardConfig,
         state: &mut ForwardState,
-        torque: f64,
+        inputs: &DriveInputs,
         t1: f64,
     ) -> Result<Vec<Event>, SimError> {
         let kin = self.evaluator.as_kinematics();
-        let r = forward::advance(
-            &self.model,
-            &mut self.data,
-            kin,
-            cfg,
-            state,
-            &DriveInputs::torque(torque),
-            t1,
-        );
+        let r = forward::advance(&self.model, &mut self.data, kin, cfg, state, inputs, t1);
         self.data.q = f64::NAN;
         Ok(r?)
     }
@@ -1111,8 +1273,11 @@ mod tests {
         let n: usize = BODY_QUANTITIES.iter().map(|q| q.len).sum();
         assert_eq!(n, PER_BODY);
         let l = OutputLayout { bodies: 2 };
-        assert_eq!(l.body_slot(1, 5, 2), l.len() - 1);
+        assert_eq!(l.body_slot(1, 5, 2), l.coupling_start() - 1);
         assert_eq!(l.body_slot(0, 0, 0), slot::DRIVE_SLOTS);
+        let c: usize = COUPLING_QUANTITIES.iter().map(|q| q.len).sum();
+        assert_eq!(c + 2, COUPLING_LEN);
+        assert_eq!(l.coupling_slot(COUPLING_QUANTITIES.len(), 1), l.len() - 1);
     }
 
     #[test]

@@ -16,6 +16,12 @@
 //!   [`crate::sim::BODY_QUANTITIES`]: `position[1..3]`, `orientation[1..4]`, `velocity[1..3]`,
 //!   `omega[1..3]`, `acceleration[1..3]`, `alpha[1..3]`, world frame W, SI units (see
 //!   [`crate::sim`]).
+//! - SPEC §4 coupling ports: inputs `base.omega[1..3]`, `base.alpha[1..3]`, `base.accel[1..3]`
+//!   (start 0: a fixed base); outputs [`crate::sim::COUPLING_QUANTITIES`] (`base.force[1..3]`,
+//!   `base.torque[1..3]`, `mass`, `com[1..3]`, `comRate[1..3]`, `inertia[1..6]`,
+//!   `inertiaRate[1..6]`, `momentum[1..3]`, `angularMomentum[1..3]`) and the mechanism's two
+//!   deployment measures (`triangle.side`, `triangle.height`; `aperture.diameter`,
+//!   `aperture.height`), base frame B.
 //!
 //! ```
 //! use screwfmu::{sim::MechanismKind, variables::VariableTable};
@@ -26,8 +32,8 @@
 //! ```
 
 use crate::sim::{
-    BODY_QUANTITIES, ForwardParam, Mechanism, MechanismKind, OutputLayout, ParamClass, STOP_LATCH,
-    slot,
+    BODY_QUANTITIES, BodyQuantity, COUPLING_QUANTITIES, ForwardParam, Mechanism, MechanismKind,
+    OutputLayout, ParamClass, STOP_LATCH, slot,
 };
 
 /// The FMI 2.0 base type of a variable.
@@ -110,6 +116,8 @@ pub enum Role {
     SpeedStart,
     /// A motion input.
     Input(InputSlot),
+    /// A base-motion input (SPEC §4): component k of `[base.omega; base.alpha; base.accel]`.
+    BaseInput(usize),
     /// An output: slot in the simulation's output layout.
     Output(usize),
     /// `dof`.
@@ -175,10 +183,15 @@ pub struct UnitDef {
 pub const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 
 /// Every unit the tables use.
-pub const UNITS: [UnitDef; 14] = [
+pub const UNITS: [UnitDef; 18] = [
     UnitDef {
         name: "J",
         exponents: [1, 2, -2, 0],
+        display: &[],
+    },
+    UnitDef {
+        name: "N",
+        exponents: [1, 1, -2, 0],
         display: &[],
     },
     UnitDef {
@@ -204,6 +217,21 @@ pub const UNITS: [UnitDef; 14] = [
     UnitDef {
         name: "kg",
         exponents: [1, 0, 0, 0],
+        display: &[],
+    },
+    UnitDef {
+        name: "kg.m/s",
+        exponents: [1, 1, -1, 0],
+        display: &[],
+    },
+    UnitDef {
+        name: "kg.m2",
+        exponents: [1, 2, 0, 0],
+        display: &[],
+    },
+    UnitDef {
+        name: "kg.m2/s",
+        exponents: [1, 2, -1, 0],
         display: &[],
     },
     UnitDef {
@@ -433,6 +461,25 @@ impl VariableTable {
                 Role::Input(s),
             );
         }
+        for (k, (name, unit, what)) in BASE_INPUTS.iter().enumerate() {
+            for i in 0..3 {
+                push(
+                    format!("{name}[{}]", i + 1),
+                    VarType::Real,
+                    C::Input,
+                    V::Continuous,
+                    Some(0.0),
+                    Some(unit),
+                    (None, None),
+                    format!(
+                        "{what}, relative to an inertial frame, base frame B, component {} \
+                         (0: fixed base)",
+                        i + 1
+                    ),
+                    Role::BaseInput(3 * k + i),
+                );
+            }
+        }
         let drive_outputs = [
             (
                 "angle",
@@ -587,6 +634,45 @@ impl VariableTable {
                 }
             }
         }
+        for (qi, q) in COUPLING_QUANTITIES.iter().enumerate() {
+            for i in 0..q.len {
+                let (name, description) = if q.len == 1 {
+                    (
+                        q.name.to_string(),
+                        format!("{} ({})", q.description, q.unit),
+                    )
+                } else {
+                    (
+                        format!("{}[{}]", q.name, i + 1),
+                        format!("{}, component {}", q.description, i + 1),
+                    )
+                };
+                push(
+                    name,
+                    VarType::Real,
+                    C::Output,
+                    V::Continuous,
+                    None,
+                    Some(q.unit),
+                    (None, None),
+                    description,
+                    Role::Output(layout.coupling_slot(qi, i)),
+                );
+            }
+        }
+        for (i, (name, description)) in mechanism.measures.iter().enumerate() {
+            push(
+                name.to_string(),
+                VarType::Real,
+                C::Output,
+                V::Continuous,
+                None,
+                Some("m"),
+                (None, None),
+                format!("{description} (deployment measure)"),
+                Role::Output(layout.coupling_slot(COUPLING_QUANTITIES.len(), i)),
+            );
+        }
         Self {
             mechanism,
             vars,
@@ -675,11 +761,21 @@ impl VariableTable {
                         | Role::AngleStart
                         | Role::SpeedStart
                         | Role::Input(InputSlot::Torque)
+                        | Role::BaseInput(_)
                 )
             })
             .map(|v| v.vr as usize)
             .collect();
         let drive_mode: Vec<usize> = role(Role::DriveMode).into_iter().collect();
+        // The base's motion enters the inertial loads: the torque (motion-driven) and the base
+        // wrench (both modes); in torque-driven mode also the motion (through `all_dynamic`).
+        let base_inputs: Vec<usize> = self
+            .vars
+            .iter()
+            .filter(|v| matches!(v.role, Role::BaseInput(_)))
+            .map(|v| v.vr as usize)
+            .collect();
+        let coupling_start = self.layout.coupling_start();
         use InputSlot::*;
         use ParamClass::*;
         let mut out = Vec::new();
@@ -710,8 +806,41 @@ impl VariableTable {
                         d.extend(params(&[Geometry]));
                         (vec![Angle], vec![Geometry], d)
                     }
+                    Role::Output(s) if s >= coupling_start => {
+                        // `None`: a deployment measure (position level, geometry only).
+                        let q = coupling_quantity(&self.layout, s);
+                        let name = q.map_or("measure", |q| q.name);
+                        let order = q.map_or(0, |q| q.order);
+                        let classes = match name {
+                            "base.force" | "base.torque" => vec![Geometry, Section, Mass, Gravity],
+                            "inertia" | "inertiaRate" | "angularMomentum" => {
+                                vec![Geometry, Section, Mass]
+                            }
+                            "measure" => vec![Geometry],
+                            // mass (rods weigh lambda times their length), com, comRate, momentum
+                            _ => vec![Geometry, Mass],
+                        };
+                        let (ins, mut d) = if name == "mass" {
+                            (vec![], vec![])
+                        } else {
+                            let ins = [Angle, Speed, Accel]
+                                .into_iter()
+                                .take(order as usize + 1)
+                                .collect();
+                            let d = match order {
+                                0 => start_angle.clone(),
+                                1 => start_rate.clone(),
+                                _ => all_dynamic.clone(),
+                            };
+                            (ins, d)
+                        };
+                        if order == 2 {
+                            d.extend(base_inputs.iter().copied());
+                        }
+                        (ins, classes, d)
+                    }
                     Role::Output(s) => {
-                        let order = body_quantity_order(s);
+                        let order = quantity_order(&self.layout, s);
                         let ins = [Angle, Speed, Accel]
                             .into_iter()
                             .take(order as usize + 1)
@@ -735,6 +864,9 @@ impl VariableTable {
                 };
             let mut deps: Vec<usize> = ins.into_iter().filter_map(input).collect();
             deps.extend(params(&classes));
+            if v.role == Role::Output(slot::TORQUE) {
+                deps.extend(base_inputs.iter().copied());
+            }
             if !torque_mode.is_empty() {
                 deps.extend(torque_mode);
                 deps.extend(drive_mode.iter().copied());
@@ -747,17 +879,50 @@ impl VariableTable {
     }
 }
 
-/// Derivative order (0, 1, 2) of the body quantity stored in output slot `s`.
-fn body_quantity_order(s: usize) -> u8 {
-    let within = (s - slot::DRIVE_SLOTS) % crate::sim::PER_BODY;
+/// The base-motion inputs (SPEC §4): name, unit, meaning; three components each.
+pub const BASE_INPUTS: [(&str, &str, &str); 3] = [
+    ("base.omega", "rad/s", "Angular velocity of the base"),
+    ("base.alpha", "rad/s2", "Angular acceleration of the base"),
+    (
+        "base.accel",
+        "m/s2",
+        "Linear acceleration of the base frame's origin",
+    ),
+];
+
+/// The coupling quantity stored in output slot `s` of the coupling block (`None` for the
+/// deployment measures).
+fn coupling_quantity(layout: &OutputLayout, s: usize) -> Option<&'static BodyQuantity> {
+    let mut acc = layout.coupling_start();
+    for q in &COUPLING_QUANTITIES {
+        if s < acc + q.len {
+            return Some(q);
+        }
+        acc += q.len;
+    }
+    None
+}
+
+/// Derivative order (0, 1, 2) of the body or coupling quantity stored in output slot `s`.
+fn quantity_order(layout: &OutputLayout, s: usize) -> u8 {
+    let start = layout.coupling_start();
+    let (within, table): (usize, &[BodyQuantity]) = if s >= start {
+        (s - start, &COUPLING_QUANTITIES)
+    } else {
+        (
+            (s - slot::DRIVE_SLOTS) % crate::sim::PER_BODY,
+            &BODY_QUANTITIES,
+        )
+    };
     let mut acc = 0;
-    for q in BODY_QUANTITIES {
+    for q in table {
         if within < acc + q.len {
             return q.order;
         }
         acc += q.len;
     }
-    2
+    // The deployment measures: position level.
+    0
 }
 
 /// Whether a causality/variability/initial combination is legal in FMI 2.0 (the standard's

@@ -30,6 +30,10 @@
 //!   model's torque: damping, Coulomb friction while moving, spring; not the stops' reactions,
 //!   nor the friction that holds a stuck drive); energies and body outputs at the new state.
 //!   `deployed`, `latchImpulse`, `latchEnergy` and `events` report the end-stop events.
+//! - **Base motion (SPEC §4).** The `base.*` inputs are held over a step like the others: in
+//!   motion-driven mode the outputs at `tc + h` are evaluated on the base moving with them; in
+//!   torque-driven mode they are part of the forward-dynamics inputs (a change restarts the
+//!   integrator at `tc`). At zero every output is the fixed-base one bit for bit.
 //! - **Lazy outputs in torque-driven mode.** `fmi2DoStep` stores the new motion state and the
 //!   drive outputs; the kinematics at the new angle (energies, body outputs) is evaluated on the
 //!   first `fmi2GetReal` of such an output after the step, from the same state, so the values
@@ -127,7 +131,8 @@ pub struct SavedState {
     drive_mode: i32,
     angle_start: f64,
     speed_start: f64,
-    inputs: [f64; 4],
+    /// The drive inputs ([`InputSlot`] order), then the nine base-motion inputs.
+    inputs: [f64; INPUTS],
     start_time: f64,
     stop_time: Option<f64>,
     time: f64,
@@ -151,7 +156,13 @@ pub struct SavedState {
 pub const TIME_TOLERANCE: f64 = 1e-12;
 
 /// Serialized-state format version; bump it on any layout change.
-pub const STATE_FORMAT_VERSION: u32 = 2;
+pub const STATE_FORMAT_VERSION: u32 = 3;
+
+/// Real inputs stored: the four drive inputs ([`InputSlot`]) and the nine base-motion inputs
+/// (`base.omega`, `base.alpha`, `base.accel`) from [`BASE_INPUT0`].
+const INPUTS: usize = 13;
+/// Index of `base.omega[1]` in the stored inputs.
+const BASE_INPUT0: usize = 4;
 const STATE_MAGIC: &[u8; 8] = b"SCREWFMU";
 
 /// One FMU instance.
@@ -239,12 +250,24 @@ impl Instance {
             drive_mode: start(Role::DriveMode) as i32,
             angle_start: start(Role::AngleStart),
             speed_start: start(Role::SpeedStart),
-            inputs: [
-                start(Role::Input(InputSlot::Angle)),
-                start(Role::Input(InputSlot::Speed)),
-                start(Role::Input(InputSlot::Accel)),
-                start(Role::Input(InputSlot::Torque)),
-            ],
+            inputs: {
+                let mut x = [0.0; INPUTS];
+                for (k, s) in [
+                    InputSlot::Angle,
+                    InputSlot::Speed,
+                    InputSlot::Accel,
+                    InputSlot::Torque,
+                ]
+                .into_iter()
+                .enumerate()
+                {
+                    x[k] = start(Role::Input(s));
+                }
+                for (k, v) in x[BASE_INPUT0..].iter_mut().enumerate() {
+                    *v = start(Role::BaseInput(k));
+                }
+                x
+            },
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
@@ -428,11 +451,12 @@ impl Instance {
         if self.v.drive_mode == 1 {
             return self.compute_initial_torque_driven();
         }
-        let [q, qd, qdd, _] = self.v.inputs;
+        let [q, qd, qdd] = [0, 1, 2].map(|k| self.v.inputs[k]);
+        let base = self.base_motion();
         self.ensure_sim(q)?;
         let mut out = std::mem::take(&mut self.v.outputs);
         let r = match self.sim.as_mut() {
-            Some(sim) => sim.evaluate(q, qd, qdd, &mut out),
+            Some(sim) => sim.evaluate_moving(q, qd, qdd, &base, &mut out),
             None => Ok(()),
         };
         self.v.outputs = out;
@@ -459,18 +483,19 @@ impl Instance {
             .mechanism
             .forward_config(&self.v.params, &self.v.fwd)
             .map_err(|e| Fmi2Error::error(format!("torque-driven settings: {e}")))?;
-        let torque = self.v.inputs[InputSlot::Torque as usize];
+        let inputs = self.drive_inputs();
+        let torque = inputs.torque;
         let t0 = self.v.start_time;
         let sim = self
             .sim
             .as_mut()
             .ok_or_else(|| Fmi2Error::error("the model was not built"))?;
         let st = sim
-            .forward_start(&cfg, t0, q0, qd0, torque)
+            .forward_start(&cfg, t0, q0, qd0, inputs)
             .map_err(|e| Fmi2Error::error(format!("cannot start the torque-driven motion: {e}")))?;
         let mut out = self.v.outputs.clone();
         let p = st.current();
-        sim.evaluate(p.q, p.qd, p.qdd, &mut out)
+        sim.evaluate_moving(p.q, p.qd, p.qdd, &inputs.base, &mut out)
             .map_err(|e| Fmi2Error::error(format!("cannot evaluate the initial state: {e}")))?;
         if let Some(x) = out.get_mut(slot::TORQUE) {
             *x = torque + cfg.drive.torque(p.q, p.qd, st.friction_sign);
@@ -498,13 +523,14 @@ impl Instance {
             .v
             .forward
             .ok_or_else(|| Fmi2Error::error("the torque-driven motion was not initialized"))?;
-        let torque = self.v.inputs[InputSlot::Torque as usize];
+        let inputs = self.drive_inputs();
+        let torque = inputs.torque;
         let sim = self
             .sim
             .as_mut()
             .ok_or_else(|| Fmi2Error::error("the model was not built"))?;
         let events = sim
-            .forward_advance(&cfg, &mut st, torque, t_end)
+            .forward_advance(&cfg, &mut st, &inputs, t_end)
             .map_err(|e| {
                 Fmi2Error::error(format!(
                     "torque-driven step from t = {tc} to {t_end} under torque_in = {torque} N.m: {e}"
@@ -552,10 +578,12 @@ impl Instance {
             return Ok(());
         }
         let [q, qd, qdd] = self.v.motion;
+        // The base motion the step was taken under (the inputs may have been set since).
+        let base = self.v.forward.map(|f| f.inputs.base).unwrap_or_default();
         let mut out = std::mem::take(&mut self.v.outputs);
         let torque = out.get(slot::TORQUE).copied().unwrap_or(f64::NAN);
         let r = match self.sim.as_mut() {
-            Some(sim) => sim.evaluate(q, qd, qdd, &mut out),
+            Some(sim) => sim.evaluate_moving(q, qd, qdd, &base, &mut out),
             None => Ok(()),
         };
         if let Some(x) = out.get_mut(slot::TORQUE) {
@@ -570,6 +598,24 @@ impl Instance {
         })?;
         self.v.outputs_pending = false;
         Ok(())
+    }
+
+    /// The base motion set by the `base.*` inputs.
+    fn base_motion(&self) -> BaseMotion {
+        let x = &self.v.inputs[BASE_INPUT0..];
+        BaseMotion {
+            omega: Vector3::new(x[0], x[1], x[2]),
+            alpha: Vector3::new(x[3], x[4], x[5]),
+            accel: Vector3::new(x[6], x[7], x[8]),
+        }
+    }
+
+    /// The inputs of the forward dynamics: `torque_in` and the base motion.
+    fn drive_inputs(&self) -> DriveInputs {
+        DriveInputs {
+            torque: self.v.inputs[InputSlot::Torque as usize],
+            base: self.base_motion(),
+        }
     }
 
     /// Makes sure the simulation exists for the current parameters (mobility at `q0`).
@@ -618,7 +664,8 @@ impl Instance {
         if self.v.drive_mode == 1 {
             return self.do_step_torque_driven(tc, t_end);
         }
-        let [qa, qv, qacc, _] = self.v.inputs;
+        let [qa, qv, qacc] = [0, 1, 2].map(|k| self.v.inputs[k]);
+        let base = self.base_motion();
         let sim = self
             .sim
             .as_ref()
@@ -644,7 +691,7 @@ impl Instance {
         }
         let mut out = std::mem::take(&mut self.v.outputs);
         let r = match self.sim.as_mut() {
-            Some(s) => s.evaluate(q, qd, qdd, &mut out),
+            Some(s) => s.evaluate_moving(q, qd, qdd, &base, &mut out),
             None => Ok(()),
         };
         self.v.outputs = out;
@@ -730,6 +777,7 @@ impl Instance {
                 Role::AngleStart => self.v.angle_start = x,
                 Role::SpeedStart => self.v.speed_start = x,
                 Role::Input(s) => self.v.inputs[s as usize] = x,
+                Role::BaseInput(k) => self.v.inputs[BASE_INPUT0 + k] = x,
                 Role::Forward(f) => {
                     if let Some(p) = self.v.fwd.values.get_mut(f as usize) {
                         *p = x;
@@ -764,6 +812,7 @@ impl Instance {
                 Role::AngleStart => self.v.angle_start,
                 Role::SpeedStart => self.v.speed_start,
                 Role::Input(s) => self.v.inputs[s as usize],
+                Role::BaseInput(k) => self.v.inputs[BASE_INPUT0 + k],
                 Role::Output(s) => self.v.outputs.get(s).copied().unwrap_or(f64::NAN),
                 Role::Forward(f) => self.v.fwd.get(f),
                 Role::LatchImpulse => self.v.latch_impulse,
@@ -1024,7 +1073,7 @@ impl Instance {
         }
         let angle_start = r.f64().ok_or_else(t)?;
         let speed_start = r.f64().ok_or_else(t)?;
-        let mut inputs = [0.0; 4];
+        let mut inputs = [0.0; INPUTS];
         for x in &mut inputs {
             *x = r.f64().ok_or_else(t)?;
         }

@@ -74,6 +74,17 @@ pub fn default_scenario(t: f64) -> (f64, f64, f64) {
 /// End time (s) of the default scenario.
 pub const DEFAULT_STOP_TIME: f64 = 2.0;
 
+/// The deployment measures of SPEC §1 from a placement of the unit: the side `s` of the
+/// equilateral triangle of hub centres (`s = 2 l1 + 2 l sin β`, measured between the bottom hubs
+/// 0 and 3 at V1 and V2) and the height `H` between the bottom and the top hubs
+/// (`H = 2 l cos β`, hub 1 above hub 0), both in metres.
+pub fn triangle(placement: &Placement) -> (f64, f64) {
+    let at = |k: usize| placement.poses[k].translation.vector;
+    let side = (at(3) - at(0)).xy().norm();
+    let height = at(1).z - at(0).z;
+    (side, height)
+}
+
 /// Joint names in arena order.
 pub const JOINT_NAMES: [&str; 15] = [
     "A", "B", "C", "E", "H", "K", "L", "N", "P", "Q", "R", "S", "T", "U", "W",

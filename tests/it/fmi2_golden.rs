@@ -72,6 +72,11 @@ const VARIANT_COLUMNS: &[&str] = &[
     "body.link6.alpha[2]",
     "body.hub2.position[2]",
     "body.hub2.acceleration[3]",
+    "base.force[1]",
+    "base.torque[2]",
+    "inertia[4]",
+    "triangle.side",
+    "triangle.height",
 ];
 
 /// The double hoop has 216 bodies: its golden file keeps the drive outputs and paper 2's
@@ -101,6 +106,21 @@ const HOOP_COLUMNS: &[&str] = &[
     "body.OT1.position[3]",
     "body.OT1.velocity[2]",
     "body.OT1.acceleration[2]",
+    "base.force[1]",
+    "base.force[3]",
+    "base.torque[2]",
+    "mass",
+    "com[1]",
+    "com[3]",
+    "comRate[1]",
+    "inertia[1]",
+    "inertia[3]",
+    "inertia[6]",
+    "inertiaRate[2]",
+    "momentum[1]",
+    "angularMomentum[2]",
+    "aperture.diameter",
+    "aperture.height",
 ];
 
 const GOLDENS: [Golden; 4] = [

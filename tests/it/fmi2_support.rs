@@ -3,8 +3,10 @@
 
 #![allow(dead_code)]
 
+use screwfmu::fmi2::description;
+use screwfmu::fmi2::exports::*;
 use screwfmu::fmi2::ffi::*;
-use screwfmu::sim::{Mechanism, Simulation};
+use screwfmu::sim::{Mechanism, MechanismKind, Simulation};
 use screwfmu::variables::{Causality, VarType, VariableTable};
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::sync::Mutex;
@@ -288,4 +290,143 @@ pub fn real_outputs(table: &VariableTable) -> Vec<(u32, usize, String)> {
 /// `|a − b| ≤ tol·(1 + |b|)`.
 pub fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * (1.0 + b.abs())
+}
+
+/// An instance through the rlib's C ABI, in StepComplete at t = 0, freed on drop.
+pub struct Fmu {
+    /// The instance.
+    pub c: fmi2Component,
+    /// Its variable table.
+    pub t: VariableTable,
+    log: Box<Captured>,
+    _cb: Box<fmi2CallbackFunctions>,
+}
+
+impl Fmu {
+    /// Instantiates `kind` in torque-driven mode (driveMode = 1), sets the given start values
+    /// and the tolerance, and initializes.
+    pub fn torque(
+        kind: MechanismKind,
+        ints: &[(&str, i32)],
+        reals: &[(&str, f64)],
+        tol: Option<f64>,
+    ) -> Self {
+        Self::with_mode(kind, 1, ints, reals, tol)
+    }
+
+    /// Instantiates `kind`, sets `driveMode`, the given start values and the tolerance, and
+    /// initializes.
+    pub fn with_mode(
+        kind: MechanismKind,
+        drive_mode: i32,
+        ints: &[(&str, i32)],
+        reals: &[(&str, f64)],
+        tol: Option<f64>,
+    ) -> Self {
+        let log: Box<Captured> = Box::default();
+        let cb = Box::new(callbacks(&log));
+        let t = VariableTable::new(kind.mechanism());
+        let c = instantiate(&Api::rlib(), &description::guid(&t), Some(&cb));
+        assert!(!c.is_null());
+        let f = Self { c, t, log, _cb: cb };
+        // SAFETY: live instance; no categories: all of them.
+        let s = unsafe { fmi2_set_debug_logging(c, fmi2True, 0, std::ptr::null()) };
+        assert_eq!(s, fmi2OK);
+        assert_eq!(f.set_int("driveMode", drive_mode), fmi2OK);
+        for (n, x) in ints {
+            assert_eq!(f.set_int(n, *x), fmi2OK, "{n}");
+        }
+        for (n, x) in reals {
+            assert_eq!(f.set(n, *x), fmi2OK, "{n}");
+        }
+        // SAFETY: live instance.
+        unsafe {
+            let s =
+                fmi2_setup_experiment(c, i32::from(tol.is_some()), tol.unwrap_or(0.0), 0.0, 0, 0.0);
+            assert_eq!(s, fmi2OK);
+            assert_eq!(fmi2_enter_initialization_mode(c), fmi2OK);
+            let s = fmi2_exit_initialization_mode(c);
+            assert!(s == fmi2OK || s == fmi2Warning, "{:?}", f.take_log());
+        }
+        f
+    }
+    pub fn vr(&self, name: &str) -> u32 {
+        self.t.by_name(name).unwrap_or_else(|| panic!("{name}")).vr
+    }
+    pub fn set(&self, name: &str, x: f64) -> fmi2Status {
+        let v = self.vr(name);
+        // SAFETY: live instance, one-element arrays.
+        unsafe { fmi2_set_real(self.c, &v, 1, &x) }
+    }
+    pub fn set_int(&self, name: &str, x: i32) -> fmi2Status {
+        let v = self.vr(name);
+        // SAFETY: live instance, one-element arrays.
+        unsafe { fmi2_set_integer(self.c, &v, 1, &x) }
+    }
+    pub fn get(&self, name: &str) -> f64 {
+        let v = self.vr(name);
+        let mut x = f64::NAN;
+        // SAFETY: live instance, one-element arrays.
+        let s = unsafe { fmi2_get_real(self.c, &v, 1, &mut x) };
+        assert_eq!(s, fmi2OK, "{:?}", self.take_log());
+        x
+    }
+    pub fn get_int(&self, name: &str) -> i32 {
+        let v = self.vr(name);
+        let mut x = -1;
+        // SAFETY: live instance, one-element arrays.
+        assert_eq!(unsafe { fmi2_get_integer(self.c, &v, 1, &mut x) }, fmi2OK);
+        x
+    }
+    pub fn deployed(&self) -> bool {
+        let v = self.vr("deployed");
+        let mut x = -1;
+        // SAFETY: live instance, one-element arrays.
+        assert_eq!(unsafe { fmi2_get_boolean(self.c, &v, 1, &mut x) }, fmi2OK);
+        assert!(x == fmi2True || x == fmi2False);
+        x == fmi2True
+    }
+    pub fn step(&self, tc: f64, h: f64) -> fmi2Status {
+        // SAFETY: live instance.
+        unsafe { fmi2_do_step(self.c, tc, h, fmi2True) }
+    }
+    pub fn step_ok(&self, tc: f64, h: f64) {
+        assert_eq!(self.step(tc, h), fmi2OK, "t = {tc}: {:?}", self.take_log());
+    }
+    /// Every Real output, in table order.
+    pub fn all_real_outputs(&self) -> Vec<f64> {
+        let vrs: Vec<u32> = self
+            .t
+            .vars
+            .iter()
+            .filter(|v| {
+                v.causality == screwfmu::variables::Causality::Output
+                    && v.ty == screwfmu::variables::VarType::Real
+            })
+            .map(|v| v.vr)
+            .collect();
+        let mut out = vec![f64::NAN; vrs.len()];
+        // SAFETY: live instance, arrays of equal length.
+        let s = unsafe { fmi2_get_real(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        assert_eq!(s, fmi2OK, "{:?}", self.take_log());
+        out
+    }
+    pub fn take_log(&self) -> Vec<(i32, String, String)> {
+        std::mem::take(&mut *self.log.lock().unwrap())
+    }
+    pub fn last_error(&self) -> String {
+        let log = self.take_log();
+        log.iter()
+            .rev()
+            .find(|l| l.0 == fmi2Error)
+            .map(|l| l.2.clone())
+            .unwrap_or_else(|| panic!("no error logged: {log:?}"))
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        // SAFETY: freed once.
+        unsafe { fmi2_free_instance(self.c) };
+    }
 }

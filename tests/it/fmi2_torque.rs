@@ -13,131 +13,6 @@ use std::ptr::null_mut;
 const SLE: MechanismKind = MechanismKind::TripleSle;
 const HOOP: MechanismKind = MechanismKind::DoubleHoop { n: 12 };
 
-/// A torque-driven instance in StepComplete at t = 0.
-struct Fmu {
-    c: fmi2Component,
-    t: VariableTable,
-    log: Box<Captured>,
-    _cb: Box<fmi2CallbackFunctions>,
-}
-
-impl Fmu {
-    /// Instantiates `kind`, sets driveMode = 1, the given start values and the tolerance, and
-    /// initializes.
-    fn new(
-        kind: MechanismKind,
-        ints: &[(&str, i32)],
-        reals: &[(&str, f64)],
-        tol: Option<f64>,
-    ) -> Self {
-        let log: Box<Captured> = Box::default();
-        let cb = Box::new(callbacks(&log));
-        let t = VariableTable::new(kind.mechanism());
-        let c = instantiate(&Api::rlib(), &description::guid(&t), Some(&cb));
-        assert!(!c.is_null());
-        let f = Self { c, t, log, _cb: cb };
-        // SAFETY: live instance; no categories: all of them.
-        let s = unsafe { fmi2_set_debug_logging(c, fmi2True, 0, std::ptr::null()) };
-        assert_eq!(s, fmi2OK);
-        assert_eq!(f.set_int("driveMode", 1), fmi2OK);
-        for (n, x) in ints {
-            assert_eq!(f.set_int(n, *x), fmi2OK, "{n}");
-        }
-        for (n, x) in reals {
-            assert_eq!(f.set(n, *x), fmi2OK, "{n}");
-        }
-        // SAFETY: live instance.
-        unsafe {
-            let s =
-                fmi2_setup_experiment(c, i32::from(tol.is_some()), tol.unwrap_or(0.0), 0.0, 0, 0.0);
-            assert_eq!(s, fmi2OK);
-            assert_eq!(fmi2_enter_initialization_mode(c), fmi2OK);
-            let s = fmi2_exit_initialization_mode(c);
-            assert!(s == fmi2OK || s == fmi2Warning, "{:?}", f.take_log());
-        }
-        f
-    }
-    fn vr(&self, name: &str) -> u32 {
-        self.t.by_name(name).unwrap_or_else(|| panic!("{name}")).vr
-    }
-    fn set(&self, name: &str, x: f64) -> fmi2Status {
-        let v = self.vr(name);
-        // SAFETY: live instance, one-element arrays.
-        unsafe { fmi2_set_real(self.c, &v, 1, &x) }
-    }
-    fn set_int(&self, name: &str, x: i32) -> fmi2Status {
-        let v = self.vr(name);
-        // SAFETY: live instance, one-element arrays.
-        unsafe { fmi2_set_integer(self.c, &v, 1, &x) }
-    }
-    fn get(&self, name: &str) -> f64 {
-        let v = self.vr(name);
-        let mut x = f64::NAN;
-        // SAFETY: live instance, one-element arrays.
-        let s = unsafe { fmi2_get_real(self.c, &v, 1, &mut x) };
-        assert_eq!(s, fmi2OK, "{:?}", self.take_log());
-        x
-    }
-    fn get_int(&self, name: &str) -> i32 {
-        let v = self.vr(name);
-        let mut x = -1;
-        // SAFETY: live instance, one-element arrays.
-        assert_eq!(unsafe { fmi2_get_integer(self.c, &v, 1, &mut x) }, fmi2OK);
-        x
-    }
-    fn deployed(&self) -> bool {
-        let v = self.vr("deployed");
-        let mut x = -1;
-        // SAFETY: live instance, one-element arrays.
-        assert_eq!(unsafe { fmi2_get_boolean(self.c, &v, 1, &mut x) }, fmi2OK);
-        assert!(x == fmi2True || x == fmi2False);
-        x == fmi2True
-    }
-    fn step(&self, tc: f64, h: f64) -> fmi2Status {
-        // SAFETY: live instance.
-        unsafe { fmi2_do_step(self.c, tc, h, fmi2True) }
-    }
-    fn step_ok(&self, tc: f64, h: f64) {
-        assert_eq!(self.step(tc, h), fmi2OK, "t = {tc}: {:?}", self.take_log());
-    }
-    /// Every Real output, in table order.
-    fn all_real_outputs(&self) -> Vec<f64> {
-        let vrs: Vec<u32> = self
-            .t
-            .vars
-            .iter()
-            .filter(|v| {
-                v.causality == screwfmu::variables::Causality::Output
-                    && v.ty == screwfmu::variables::VarType::Real
-            })
-            .map(|v| v.vr)
-            .collect();
-        let mut out = vec![f64::NAN; vrs.len()];
-        // SAFETY: live instance, arrays of equal length.
-        let s = unsafe { fmi2_get_real(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        assert_eq!(s, fmi2OK, "{:?}", self.take_log());
-        out
-    }
-    fn take_log(&self) -> Vec<(i32, String, String)> {
-        std::mem::take(&mut *self.log.lock().unwrap())
-    }
-    fn last_error(&self) -> String {
-        let log = self.take_log();
-        log.iter()
-            .rev()
-            .find(|l| l.0 == fmi2Error)
-            .map(|l| l.2.clone())
-            .unwrap_or_else(|| panic!("no error logged: {log:?}"))
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        // SAFETY: freed once.
-        unsafe { fmi2_free_instance(self.c) };
-    }
-}
-
 /// The torque the motion-driven mode computes for the default scenario at time `t`: the
 /// motion-driven `fmi2DoStep` evaluates `sim::Simulation::evaluate` at the commanded motion
 /// (fmi2_golden checks that the ABI run equals it).
@@ -159,7 +34,7 @@ fn round_trip(kind: MechanismKind, h: f64) -> f64 {
     let mech = kind.mechanism();
     let mut sim = Simulation::new(&mech, &mech.default_values(), (mech.scenario)(0.0).0).unwrap();
     // The defaults of angle_start and speed_start are the scenario's start.
-    let f = Fmu::new(kind, &[], &[], None);
+    let f = Fmu::torque(kind, &[], &[], None);
     let n = (mech.stop_time / h).round() as usize;
     let mut worst = 0.0f64;
     for k in 0..n {
@@ -200,7 +75,7 @@ fn hoop_round_trip_through_the_motion_driven_torque_reproduces_the_motion() {
 /// The triple-SLE of issue 5's benchmark: β0 = 0.3 rad at rest, constant 2 N·m, gravity on;
 /// the angle at the times of `grid` (cumulative step sizes, ending at 1 s).
 fn sle3_constant_torque(steps: &[f64]) -> Vec<(f64, f64)> {
-    let f = Fmu::new(
+    let f = Fmu::torque(
         SLE,
         &[],
         &[
@@ -254,7 +129,7 @@ fn results_do_not_depend_on_the_communication_step() {
 #[test]
 fn hoop_spring_deployment_latches_at_phi_and_keeps_running() {
     // The benchmark's actuator: a preloaded damped spring from 10° at rest.
-    let f = Fmu::new(
+    let f = Fmu::torque(
         HOOP,
         &[],
         &[
@@ -306,7 +181,7 @@ fn hoop_spring_deployment_latches_at_phi_and_keeps_running() {
 #[test]
 fn sle3_rebound_at_beta_max_reverses_the_rate_and_dissipates_one_minus_e_squared() {
     let e = 0.5;
-    let f = Fmu::new(
+    let f = Fmu::torque(
         SLE,
         &[("stopMode", 1)],
         &[
@@ -356,7 +231,7 @@ fn free_motion_conserves_energy_through_the_fmu() {
     // keeps the local errors at the 1e-9 level of them (tests/it/double_hoop_forward.rs).
     const ENERGY_TOL: f64 = 1e-8;
     // The hoop: gravity off, coasting from 90° towards φ.
-    let f = Fmu::new(
+    let f = Fmu::torque(
         HOOP,
         &[],
         &[("angle_start", 90f64.to_radians()), ("speed_start", 0.02)],
@@ -375,7 +250,7 @@ fn free_motion_conserves_energy_through_the_fmu() {
     }
     assert_eq!(f.get_int("events"), 0);
     // The triple-SLE with gravity on, swinging from rest at 0.8 rad (no stop reached).
-    let f = Fmu::new(
+    let f = Fmu::torque(
         SLE,
         &[],
         &[("angle_start", 0.8), ("speed_start", 0.0)],
@@ -395,7 +270,7 @@ fn free_motion_conserves_energy_through_the_fmu() {
 
 #[test]
 fn bad_torque_is_an_error_and_the_instance_stays_usable() {
-    let f = Fmu::new(SLE, &[], &[("torque_in", 2.0)], None);
+    let f = Fmu::torque(SLE, &[], &[("torque_in", 2.0)], None);
     f.step_ok(0.0, 0.01);
     let before = (f.get("angle"), f.get("speed"));
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
@@ -406,7 +281,7 @@ fn bad_torque_is_an_error_and_the_instance_stays_usable() {
     assert_eq!((f.get("angle"), f.get("speed")), before);
     f.step_ok(0.01, 0.01);
     // The reference continues with the same torque.
-    let g = Fmu::new(SLE, &[], &[("torque_in", 2.0)], None);
+    let g = Fmu::torque(SLE, &[], &[("torque_in", 2.0)], None);
     g.step_ok(0.0, 0.01);
     g.step_ok(0.01, 0.01);
     assert_eq!(f.get("angle").to_bits(), g.get("angle").to_bits());
@@ -447,7 +322,7 @@ fn hoop_steps(f: &Fmu, from: usize, n: usize) -> Vec<u64> {
 }
 
 fn spring_hoop() -> Fmu {
-    Fmu::new(
+    Fmu::torque(
         HOOP,
         &[],
         &[
@@ -547,7 +422,7 @@ fn work_of_the_applied_torque_equals_the_change_of_mechanical_energy() {
     // is ~h⁴/180 of the fourth derivative of the power over 0.5 s, below 1e-12 J here; the
     // integrator's (tolerance 1e-11) is of the same order.
     const WORK_TOL: f64 = 1e-9;
-    let f = Fmu::new(
+    let f = Fmu::torque(
         SLE,
         &[],
         &[
@@ -579,7 +454,7 @@ fn work_of_the_applied_torque_equals_the_change_of_mechanical_energy() {
         "work {work} vs ΔE {de}"
     );
     // The damping's share is visible: the same run without damping ends with more energy.
-    let g = Fmu::new(
+    let g = Fmu::torque(
         SLE,
         &[],
         &[
@@ -599,7 +474,7 @@ fn work_of_the_applied_torque_equals_the_change_of_mechanical_energy() {
 fn coulomb_friction_holds_the_drive_until_the_torque_exceeds_it() {
     // The triple-SLE at rest at 0.8 rad under gravity, with friction larger than the torque of
     // gravity there: it sticks; raising torque_in past the friction releases it.
-    let f = Fmu::new(
+    let f = Fmu::torque(
         SLE,
         &[],
         &[
@@ -636,7 +511,7 @@ fn the_setup_experiment_tolerance_sets_the_integrator_tolerance() {
     // Issue 5's triple-SLE case: the angle after 1 s with several fmi2SetupExperiment
     // tolerances (rtol = atol = tolerance, clamped to sim::TOLERANCE_RANGE).
     let run = |tol: Option<f64>| {
-        let f = Fmu::new(
+        let f = Fmu::torque(
             SLE,
             &[],
             &[

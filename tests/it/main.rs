@@ -6,6 +6,7 @@ mod cli;
 mod double_hoop;
 mod double_hoop_forward;
 mod fmi2_abi;
+mod fmi2_coupling;
 mod fmi2_golden;
 mod fmi2_packaged;
 mod fmi2_signatures;
