@@ -41,7 +41,7 @@
 //! ```
 
 use crate::dynamics;
-use crate::dynamics::base::{self, BaseMotion, MassProperties};
+use crate::dynamics::base::{self, BaseMotion, CouplingSums, MassProperties};
 use crate::dynamics::forward::{
     self, Coordinate, DriveInputs, DriveModel, EndStops, Event, ForwardConfig, ForwardError,
     ForwardState, StopMode,
@@ -1158,18 +1158,12 @@ impl Simulation {
         ] {
             finite(what, v)?;
         }
-        let coupling = self.coupling(qd, qdd, base);
-        if let Some(v) = coupling.iter().find(|v| !v.is_finite()) {
-            return Err(SimError::NonFinite {
-                what: "coupling output",
-                value: *v,
-            });
-        }
         let drive = [q, qd, qdd, torque, kinetic, potential];
         let (head, rest) = out.split_at_mut(slot::DRIVE_SLOTS);
         let (bodies, tail) = rest.split_at_mut(PER_BODY * model.nbodies());
-        tail.copy_from_slice(&coupling);
         head.copy_from_slice(&drive);
+        // The coupling sums visit the bodies with the motion computed for their outputs.
+        let mut sums = CouplingSums::default();
         for (k, chunk) in bodies.chunks_exact_mut(PER_BODY).enumerate() {
             let b = BodyId(k as u32);
             let pose = &data.placement.poses[k];
@@ -1179,6 +1173,9 @@ impl Simulation {
                 quat = -quat;
             }
             let m = kinematics::body_motion(data, b, qd, qdd);
+            if b != model.fixed {
+                sums.add(model, &data.inertias[k], &m, base);
+            }
             let (v, a) = (m.com_velocity, m.com_acceleration);
             let w = m.twist.angular();
             let al = m.twist_derivative.angular();
@@ -1188,25 +1185,9 @@ impl Simulation {
             ];
             chunk.copy_from_slice(&values);
         }
+        let measures = (self.measure)(&data.placement, self.sides);
+        tail.copy_from_slice(&coupling_block(&sums, measures));
         Ok(())
-    }
-
-    /// The coupling block of the outputs (SPEC §4) at the workspace's angle: base wrench, mass
-    /// properties, momenta, deployment measures, in [`COUPLING_QUANTITIES`] order.
-    fn coupling(&self, qd: f64, qdd: f64, base: &BaseMotion) -> [f64; COUPLING_LEN] {
-        let (model, data) = (&self.model, &self.data);
-        let w = base::base_wrench(model, data, qd, qdd, base);
-        let mp = base::mass_properties(model, data, qd);
-        let (f, n) = (w.force(), w.moment());
-        let (c, cr, p, h) = (mp.com, mp.com_rate, mp.momentum, mp.angular_momentum);
-        let i6 = MassProperties::inertia6(&mp.inertia);
-        let ir6 = MassProperties::inertia6(&mp.inertia_rate);
-        let (m1, m2) = (self.measure)(&data.placement, self.sides);
-        [
-            f.x, f.y, f.z, n.x, n.y, n.z, mp.mass, c.x, c.y, c.z, cr.x, cr.y, cr.z, i6[0], i6[1],
-            i6[2], i6[3], i6[4], i6[5], ir6[0], ir6[1], ir6[2], ir6[3], ir6[4], ir6[5], p.x, p.y,
-            p.z, h.x, h.y, h.z, m1, m2,
-        ]
     }
 
     /// A torque-driven state at time `t0`, angle `q0` (rad) and rate `qd0` (rad/s), under
@@ -1254,6 +1235,22 @@ impl Simulation {
         }
         r
     }
+}
+
+/// The coupling block of the outputs (SPEC §4) in [`COUPLING_QUANTITIES`] order, then the
+/// deployment measures.
+fn coupling_block(sums: &CouplingSums, (m1, m2): (f64, f64)) -> [f64; COUPLING_LEN] {
+    let w = sums.base_wrench();
+    let mp = sums.mass_properties();
+    let (f, n) = (w.force(), w.moment());
+    let (c, cr, p, h) = (mp.com, mp.com_rate, mp.momentum, mp.angular_momentum);
+    let i6 = MassProperties::inertia6(&mp.inertia);
+    let ir6 = MassProperties::inertia6(&mp.inertia_rate);
+    [
+        f.x, f.y, f.z, n.x, n.y, n.z, mp.mass, c.x, c.y, c.z, cr.x, cr.y, cr.z, i6[0], i6[1],
+        i6[2], i6[3], i6[4], i6[5], ir6[0], ir6[1], ir6[2], ir6[3], ir6[4], ir6[5], p.x, p.y, p.z,
+        h.x, h.y, h.z, m1, m2,
+    ]
 }
 
 fn finite(what: &'static str, value: f64) -> Result<(), SimError> {

@@ -21,9 +21,9 @@
 //! here takes the fixed-base path, so its results are those of the fixed-base model bit for bit.
 
 use crate::graph::BodyId;
-use crate::kinematics::{body_twist, body_twist_derivative, com_acceleration, com_velocity};
+use crate::kinematics::{BodyMotion, body_motion};
 use crate::model::{Data, Model};
-use crate::screw::Wrench;
+use crate::screw::{SpatialInertia, Wrench};
 use nalgebra::{Matrix3, Vector3};
 
 /// Motion of the base frame B relative to an inertial frame, expressed in B.
@@ -87,45 +87,110 @@ fn mechanism_bodies(model: &Model) -> impl Iterator<Item = BodyId> + '_ {
         .filter(move |&b| b != model.fixed)
 }
 
-/// Mass properties and momenta of the mechanism at drive rate `qd` (rad/s).
-pub fn mass_properties(model: &Model, data: &Data, qd: f64) -> MassProperties {
-    let mut mass = 0.0;
-    let mut first = Vector3::zeros();
-    let mut first_rate = Vector3::zeros();
-    let mut inertia = Matrix3::zeros();
-    let mut inertia_rate = Matrix3::zeros();
-    let mut angular_momentum = Vector3::zeros();
-    for b in mechanism_bodies(model) {
-        let si = &data.inertias[b.index()];
-        let m = si.mass;
+/// The mass properties, momenta and the load on the base, summed body by body: what
+/// [`mass_properties`] and [`base_wrench`] return, for a caller that visits every body anyway
+/// (the FMU's evaluation of the body outputs) and so computes each [`BodyMotion`] once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CouplingSums {
+    mass: f64,
+    first: Vector3<f64>,
+    first_rate: Vector3<f64>,
+    inertia: Matrix3<f64>,
+    inertia_rate: Matrix3<f64>,
+    angular_momentum: Vector3<f64>,
+    /// Σ of the wrenches the bodies need (about B's origin).
+    load: Wrench,
+}
+
+impl Default for CouplingSums {
+    fn default() -> Self {
+        Self {
+            mass: 0.0,
+            first: Vector3::zeros(),
+            first_rate: Vector3::zeros(),
+            inertia: Matrix3::zeros(),
+            inertia_rate: Matrix3::zeros(),
+            angular_momentum: Vector3::zeros(),
+            load: Wrench::zero(),
+        }
+    }
+}
+
+impl CouplingSums {
+    /// Adds one body of the mechanism (not the base): its spatial inertia in B and its motion
+    /// relative to B.
+    pub fn add(&mut self, model: &Model, si: &SpatialInertia, m: &BodyMotion, base: &BaseMotion) {
+        let mass = si.mass;
         let c = si.com.coords;
-        let v = com_velocity(data, b, qd);
-        let w = body_twist(data, b, qd).angular();
-        mass += m;
-        first += c * m;
-        first_rate += v * m;
-        inertia += (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * m + si.inertia_c;
+        let v = m.com_velocity;
+        let w = m.twist.angular();
+        self.mass += mass;
+        self.first += c * mass;
+        self.first_rate += v * mass;
+        self.inertia +=
+            (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * mass + si.inertia_c;
         let wx = crate::screw::skew(&w);
-        inertia_rate +=
-            (Matrix3::identity() * (2.0 * c.dot(&v)) - v * c.transpose() - c * v.transpose()) * m
+        self.inertia_rate +=
+            (Matrix3::identity() * (2.0 * c.dot(&v)) - v * c.transpose() - c * v.transpose())
+                * mass
                 + wx * si.inertia_c
                 - si.inertia_c * wx;
-        angular_momentum += c.cross(&(v * m)) + si.inertia_c * w;
+        self.angular_momentum += c.cross(&(v * mass)) + si.inertia_c * w;
+        self.load += if base.is_zero() {
+            // The fixed-base Newton–Euler wrench, as `dynamics::body_wrench` computes it.
+            si.newton_euler(&m.twist, &m.twist_derivative) - si.gravity_wrench(&model.gravity)
+        } else {
+            moving_wrench(model, si, m, base)
+        };
     }
-    let (com, com_rate) = if mass > 0.0 {
-        (first / mass, first_rate / mass)
-    } else {
-        (Vector3::zeros(), Vector3::zeros())
-    };
-    MassProperties {
-        mass,
-        com,
-        inertia,
-        com_rate,
-        inertia_rate,
-        momentum: first_rate,
-        angular_momentum,
+
+    /// The mass properties and momenta of the bodies added.
+    pub fn mass_properties(&self) -> MassProperties {
+        let (com, com_rate) = if self.mass > 0.0 {
+            (self.first / self.mass, self.first_rate / self.mass)
+        } else {
+            (Vector3::zeros(), Vector3::zeros())
+        };
+        MassProperties {
+            mass: self.mass,
+            com,
+            inertia: self.inertia,
+            com_rate,
+            inertia_rate: self.inertia_rate,
+            momentum: self.first_rate,
+            angular_momentum: self.angular_momentum,
+        }
     }
+
+    /// The wrench `[torque about B's origin; force]` the bodies added exert on the base.
+    pub fn base_wrench(&self) -> Wrench {
+        -self.load
+    }
+}
+
+/// [`CouplingSums`] over every body of the mechanism at `(q̇, q̈)` on a base moving with `base`.
+pub fn coupling_sums(
+    model: &Model,
+    data: &Data,
+    qd: f64,
+    qdd: f64,
+    base: &BaseMotion,
+) -> CouplingSums {
+    let mut sums = CouplingSums::default();
+    for b in mechanism_bodies(model) {
+        sums.add(
+            model,
+            &data.inertias[b.index()],
+            &body_motion(data, b, qd, qdd),
+            base,
+        );
+    }
+    sums
+}
+
+/// Mass properties and momenta of the mechanism at drive rate `qd` (rad/s).
+pub fn mass_properties(model: &Model, data: &Data, qd: f64) -> MassProperties {
+    coupling_sums(model, data, qd, 0.0, &BaseMotion::default()).mass_properties()
 }
 
 /// The wrench `[n; f]` about B's origin that body `b` needs for its motion, gravity subtracted,
@@ -138,12 +203,19 @@ pub fn body_wrench_moving(
     qdd: f64,
     base: &BaseMotion,
 ) -> Wrench {
-    let si = &data.inertias[b.index()];
+    moving_wrench(
+        model,
+        &data.inertias[b.index()],
+        &body_motion(data, b, qd, qdd),
+        base,
+    )
+}
+
+fn moving_wrench(model: &Model, si: &SpatialInertia, m: &BodyMotion, base: &BaseMotion) -> Wrench {
     let c = si.com.coords;
-    let w_r = body_twist(data, b, qd).angular();
-    let a_r = body_twist_derivative(data, b, qd, qdd).angular();
-    let v_c = com_velocity(data, b, qd);
-    let a_c = com_acceleration(data, b, qd, qdd);
+    let w_r = m.twist.angular();
+    let a_r = m.twist_derivative.angular();
+    let (v_c, a_c) = (m.com_velocity, m.com_acceleration);
     let (wb, ab) = (base.omega, base.alpha);
     let omega = wb + w_r;
     let omega_dot = ab + a_r + wb.cross(&w_r);
@@ -176,13 +248,5 @@ pub fn inverse_dynamics_moving(
 /// The wrench `[torque about B's origin; force]` the mechanism exerts on the base, through every
 /// joint that touches it (a drive on such a joint included).
 pub fn base_wrench(model: &Model, data: &Data, qd: f64, qdd: f64, base: &BaseMotion) -> Wrench {
-    let mut total = Wrench::zero();
-    for b in mechanism_bodies(model) {
-        total += if base.is_zero() {
-            super::body_wrench(model, data, b, qd, qdd)
-        } else {
-            body_wrench_moving(model, data, b, qd, qdd, base)
-        };
-    }
-    -total
+    coupling_sums(model, data, qd, qdd, base).base_wrench()
 }
