@@ -14,6 +14,7 @@ mod fmi2_support;
 mod fmi2_torque;
 mod forward;
 mod forward_singular;
+mod free_floating;
 mod golden_values;
 mod mobility_cases;
 mod screw_props;
