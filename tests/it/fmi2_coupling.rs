@@ -456,3 +456,88 @@ fn moving_base_round_trip_between_the_drive_modes() {
         assert!(worst <= ROUND_TRIP_TOL, "{kind:?}: {worst:e} rad");
     }
 }
+
+/// SPEC §4 on a fixed base, from the outputs alone: `base.force = mass·g − d(momentum)/dt`,
+/// `base.torque = m c × g − d(angularMomentum)/dt`, the rates by Richardson differences of
+/// the outputs along the default scenario (both mechanisms, the hoop under a tilted gravity
+/// so that every term is there).
+#[test]
+fn interface_wrench_is_gravity_minus_the_rate_of_momentum() {
+    for (kind, g) in [(SLE, None), (HOOP, Some([0.3, -0.2, -1.0]))] {
+        let mech = kind.mechanism();
+        let mut values = mech.default_values();
+        if let Some(g) = g {
+            for (i, gi) in g.iter().enumerate() {
+                let k = mech
+                    .params
+                    .iter()
+                    .position(|p| p.name == format!("g[{}]", i + 1));
+                values[k.unwrap()] = *gi;
+            }
+        }
+        let gv = Vector3::new(values[6], values[7], values[8]);
+        assert_eq!(mech.params[6].name, "g[1]");
+        let table = VariableTable::new(mech.clone());
+        let mut sim = Simulation::new(&mech, &values, (mech.scenario)(0.0).0).unwrap();
+        let mut out = vec![0.0; sim.layout().len()];
+        let names = [
+            "momentum",
+            "angularMomentum",
+            "base.force",
+            "base.torque",
+            "com",
+        ];
+        let slots: Vec<[usize; 3]> = names
+            .iter()
+            .map(|n| {
+                [1, 2, 3].map(
+                    |i| match table.by_name(&format!("{n}[{i}]")).unwrap().role {
+                        Role::Output(s) => s,
+                        _ => unreachable!(),
+                    },
+                )
+            })
+            .collect();
+        let mass_slot = match table.by_name("mass").unwrap().role {
+            Role::Output(s) => s,
+            _ => unreachable!(),
+        };
+        let mut at = |t: f64| -> (Vec<Vector3<f64>>, f64) {
+            let (q, qd, qdd) = (mech.scenario)(t);
+            sim.evaluate(q, qd, qdd, &mut out).unwrap();
+            let v = slots
+                .iter()
+                .map(|s| Vector3::new(out[s[0]], out[s[1]], out[s[2]]))
+                .collect();
+            (v, out[mass_slot])
+        };
+        let d = 1e-3 * mech.stop_time;
+        for frac in [0.2, 0.45, 0.7] {
+            let t = frac * mech.stop_time;
+            let (now, m) = at(t);
+            let (p1, m1, p2, m2) = (
+                at(t + d).0,
+                at(t - d).0,
+                at(t + 2.0 * d).0,
+                at(t - 2.0 * d).0,
+            );
+            let rate = |k: usize| (8.0 * (p1[k] - m1[k]) - (p2[k] - m2[k])) / (12.0 * d);
+            let force = gv * m - rate(0);
+            let torque = (now[4] * m).cross(&gv) - rate(1);
+            // Fourth-order differences at δ = 1e-3 T: truncation ~ (δ/T)^4, rounding ~ ε/δ.
+            let tol = 1e-8;
+            let fs = now[2].norm().max(m * gv.norm());
+            assert!(
+                (now[2] - force).norm() <= tol * fs,
+                "{kind:?} t = {t}: {} vs {force}",
+                now[2]
+            );
+            let ts = now[3].norm().max(1e-3);
+            assert!(
+                (now[3] - torque).norm() <= tol * ts,
+                "{kind:?} t = {t}: {} vs {torque}",
+                now[3]
+            );
+        }
+    }
+}
