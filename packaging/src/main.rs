@@ -90,7 +90,7 @@ fn mechanisms(o: &FmuOptions) -> Vec<Mechanism> {
 fn units(o: &FmuOptions) -> Vec<Table> {
     mechanisms(o)
         .into_iter()
-        .map(Served::Mechanism)
+        .map(|m| Served::Mechanism(Box::new(m)))
         .chain([Served::Bus])
         .map(Served::table)
         .collect()

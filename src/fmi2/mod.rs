@@ -51,11 +51,11 @@ pub fn served() -> Vec<Served> {
     match BUILT_FOR {
         Some(crate::variables::bus::MODEL_IDENTIFIER) => vec![Served::Bus],
         Some(id) => MechanismKind::from_model_identifier(id)
-            .map(|k| vec![Served::Mechanism(with_n(k).mechanism())])
+            .map(|k| vec![Served::Mechanism(Box::new(with_n(k).mechanism()))])
             .unwrap_or_default(),
         None => MechanismKind::ALL
             .iter()
-            .map(|k| Served::Mechanism(k.mechanism()))
+            .map(|k| Served::Mechanism(Box::new(k.mechanism())))
             .chain([Served::Bus])
             .collect(),
     }

@@ -385,7 +385,11 @@ fn products_of_inertia_are_the_tensor_elements_xy_yz_zx() {
     let tau = Vector3::new(1.0, 2.0, 3.0);
     let alpha = i.try_inverse().unwrap() * (tau - w.cross(&(i * w)));
     // One matrix inversion and a few products apart: rounding, 1e-14.
-    assert!(rel(&b.vec3("alpha"), &alpha) <= 1e-14, "{}", b.vec3("alpha"));
+    assert!(
+        rel(&b.vec3("alpha"), &alpha) <= 1e-14,
+        "{}",
+        b.vec3("alpha")
+    );
     let k = 0.5 * w.dot(&(i * w));
     assert!((b.get("kineticEnergy") - k).abs() <= 1e-15 * k);
     assert!(rel(&b.vec3("angularMomentum"), &(i * w)) <= 1e-15);
