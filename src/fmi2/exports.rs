@@ -1,7 +1,7 @@
 //! The exported C functions: 25 common and 9 co-simulation functions of FMI 2.0, each a short
-//! forward into [`guard`] and the safe [`Instance`]. The `exports!` macro also records every
-//! signature in [`PROTOTYPES`], from which [`c_prototypes`] writes C declarations that a test
-//! compiles against the standard's `fmi2FunctionTypes.h` typedefs.
+//! forward into [`guard`] and the safe instance (a [`super::unit::Unit`]). The `exports!` macro
+//! also records every signature in [`PROTOTYPES`], from which [`c_prototypes`] writes C
+//! declarations that a test compiles against the standard's `fmi2FunctionTypes.h` typedefs.
 
 use super::common::Category;
 use super::ffi::*;

@@ -4,7 +4,7 @@
 //! - [`exports`]: the 25 common and 9 co-simulation functions, each one line into [`guard`].
 //! - [`guard`]: null check, state mask (the Reference FMUs' table), `catch_unwind`, status
 //!   mapping, poisoning, logging through the importer's logger.
-//! - [`unit`]: what an instance is — the [`unit::Unit`] trait the exports dispatch to, and the
+//! - [`mod@unit`]: what an instance is — the [`unit::Unit`] trait the exports dispatch to, and the
 //!   models a binary serves; [`common`]: what every unit shares (states, log, identity,
 //!   argument checks, the FMU-state envelope).
 //! - [`instance`]: the safe state machine of a mechanism; [`bus_instance`]: of the spacecraft
