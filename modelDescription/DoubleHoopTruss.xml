@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleHoopTruss" guid="{d0909a76-0871-7241-2ba2-9bd1d14a59d2}" description="Overconstrained scissors double-hoop truss deployable antenna mechanism, motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleHoopTruss" guid="{46713d70-2e88-e088-4704-5766f87a428d}" description="Overconstrained scissors double-hoop truss deployable antenna mechanism, motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleHoopTruss" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -12532,85 +12532,103 @@
     <ScalarVariable name="base.torque[3]" valueReference="4153" description="torque about B&apos;s origin the mechanism exerts on the base, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="4154" description="mass of the mechanism (every body but the base) (kg)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.biasForce[1]" valueReference="4154" description="the part of base.force not proportional to the base&apos;s accelerations: base.force at base.alpha = 0, base.accel = 0 (for a bus that integrates the mechanism&apos;s rigid inertia with its own), base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.biasForce[2]" valueReference="4155" description="the part of base.force not proportional to the base&apos;s accelerations: base.force at base.alpha = 0, base.accel = 0 (for a bus that integrates the mechanism&apos;s rigid inertia with its own), base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.biasForce[3]" valueReference="4156" description="the part of base.force not proportional to the base&apos;s accelerations: base.force at base.alpha = 0, base.accel = 0 (for a bus that integrates the mechanism&apos;s rigid inertia with its own), base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.biasTorque[1]" valueReference="4157" description="the part of base.torque not proportional to the base&apos;s accelerations: base.torque at base.alpha = 0, base.accel = 0, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.biasTorque[2]" valueReference="4158" description="the part of base.torque not proportional to the base&apos;s accelerations: base.torque at base.alpha = 0, base.accel = 0, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.biasTorque[3]" valueReference="4159" description="the part of base.torque not proportional to the base&apos;s accelerations: base.torque at base.alpha = 0, base.accel = 0, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass" valueReference="4160" description="mass of the mechanism (every body but the base) (kg)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="com[1]" valueReference="4155" description="centre of mass of the mechanism, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com[1]" valueReference="4161" description="centre of mass of the mechanism, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com[2]" valueReference="4156" description="centre of mass of the mechanism, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com[2]" valueReference="4162" description="centre of mass of the mechanism, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com[3]" valueReference="4157" description="centre of mass of the mechanism, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com[3]" valueReference="4163" description="centre of mass of the mechanism, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="comRate[1]" valueReference="4158" description="rate of the centre of mass relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comRate[1]" valueReference="4164" description="rate of the centre of mass relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="comRate[2]" valueReference="4159" description="rate of the centre of mass relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comRate[2]" valueReference="4165" description="rate of the centre of mass relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="comRate[3]" valueReference="4160" description="rate of the centre of mass relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comRate[3]" valueReference="4166" description="rate of the centre of mass relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[1]" valueReference="4161" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[1]" valueReference="4167" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[2]" valueReference="4162" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[2]" valueReference="4168" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[3]" valueReference="4163" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[3]" valueReference="4169" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[4]" valueReference="4164" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[4]" valueReference="4170" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[5]" valueReference="4165" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[5]" valueReference="4171" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[6]" valueReference="4166" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[6]" valueReference="4172" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[1]" valueReference="4167" description="rate of the inertia tensor relative to B, elements as inertia, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[1]" valueReference="4173" description="rate of the inertia tensor relative to B, elements as inertia, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[2]" valueReference="4168" description="rate of the inertia tensor relative to B, elements as inertia, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[2]" valueReference="4174" description="rate of the inertia tensor relative to B, elements as inertia, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[3]" valueReference="4169" description="rate of the inertia tensor relative to B, elements as inertia, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[3]" valueReference="4175" description="rate of the inertia tensor relative to B, elements as inertia, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[4]" valueReference="4170" description="rate of the inertia tensor relative to B, elements as inertia, component 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[4]" valueReference="4176" description="rate of the inertia tensor relative to B, elements as inertia, component 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[5]" valueReference="4171" description="rate of the inertia tensor relative to B, elements as inertia, component 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[5]" valueReference="4177" description="rate of the inertia tensor relative to B, elements as inertia, component 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[6]" valueReference="4172" description="rate of the inertia tensor relative to B, elements as inertia, component 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[6]" valueReference="4178" description="rate of the inertia tensor relative to B, elements as inertia, component 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="momentum[1]" valueReference="4173" description="linear momentum of the mechanism relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="momentum[1]" valueReference="4179" description="linear momentum of the mechanism relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="momentum[2]" valueReference="4174" description="linear momentum of the mechanism relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="momentum[2]" valueReference="4180" description="linear momentum of the mechanism relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="momentum[3]" valueReference="4175" description="linear momentum of the mechanism relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="momentum[3]" valueReference="4181" description="linear momentum of the mechanism relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="angularMomentum[1]" valueReference="4176" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularMomentum[1]" valueReference="4182" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="angularMomentum[2]" valueReference="4177" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularMomentum[2]" valueReference="4183" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="angularMomentum[3]" valueReference="4178" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularMomentum[3]" valueReference="4184" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="aperture.diameter" valueReference="4179" description="Aperture diameter: diameter 2 R_out of the circle through the outer node centres (deployment measure)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aperture.diameter" valueReference="4185" description="Aperture diameter: diameter 2 R_out of the circle through the outer node centres (deployment measure)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="aperture.height" valueReference="4180" description="Height of the hoop: outer top node above outer bottom node, 2 L cos(theta/2) (deployment measure)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aperture.height" valueReference="4186" description="Height of the hoop: outer top node above outer bottom node, 2 L cos(theta/2) (deployment measure)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -16764,6 +16782,12 @@
       <Unknown index="4179" dependencies=""/>
       <Unknown index="4180" dependencies=""/>
       <Unknown index="4181" dependencies=""/>
+      <Unknown index="4182" dependencies=""/>
+      <Unknown index="4183" dependencies=""/>
+      <Unknown index="4184" dependencies=""/>
+      <Unknown index="4185" dependencies=""/>
+      <Unknown index="4186" dependencies=""/>
+      <Unknown index="4187" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="34" dependencies="1 11 21"/>
@@ -20887,33 +20911,39 @@
       <Unknown index="4152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
       <Unknown index="4153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
       <Unknown index="4154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="4155" dependencies="2 3 4 5 6 7"/>
-      <Unknown index="4156" dependencies="1 2 3 4 5 6 7 11 21"/>
-      <Unknown index="4157" dependencies="1 2 3 4 5 6 7 11 21"/>
-      <Unknown index="4158" dependencies="1 2 3 4 5 6 7 11 21"/>
-      <Unknown index="4159" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
-      <Unknown index="4160" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
-      <Unknown index="4161" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4161" dependencies="2 3 4 5 6 7"/>
       <Unknown index="4162" dependencies="1 2 3 4 5 6 7 11 21"/>
       <Unknown index="4163" dependencies="1 2 3 4 5 6 7 11 21"/>
       <Unknown index="4164" dependencies="1 2 3 4 5 6 7 11 21"/>
-      <Unknown index="4165" dependencies="1 2 3 4 5 6 7 11 21"/>
-      <Unknown index="4166" dependencies="1 2 3 4 5 6 7 11 21"/>
-      <Unknown index="4167" dependencies="1 2 3 4 5 6 7 11 21"/>
-      <Unknown index="4168" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
-      <Unknown index="4169" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
-      <Unknown index="4170" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
-      <Unknown index="4171" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
-      <Unknown index="4172" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
-      <Unknown index="4173" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4165" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4166" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4167" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4168" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4169" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4170" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4171" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4172" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4173" dependencies="1 2 3 4 5 6 7 11 21"/>
       <Unknown index="4174" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
       <Unknown index="4175" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
       <Unknown index="4176" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
       <Unknown index="4177" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
       <Unknown index="4178" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
       <Unknown index="4179" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
-      <Unknown index="4180" dependencies="1 2 3 4 11 21"/>
-      <Unknown index="4181" dependencies="1 2 3 4 11 21"/>
+      <Unknown index="4180" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4181" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4182" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4183" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4184" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4185" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
+      <Unknown index="4186" dependencies="1 2 3 4 11 21"/>
+      <Unknown index="4187" dependencies="1 2 3 4 11 21"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

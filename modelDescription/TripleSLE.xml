@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TripleSLE" guid="{82b1da26-1345-15e1-f251-6f6e8d357422}" description="Triple scissor-like-element deployable unit (Sun et al. 2014), motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TripleSLE" guid="{2ba340c7-e555-12c2-6230-5e4a3fe8cc2b}" description="Triple scissor-like-element deployable unit (Sun et al. 2014), motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TripleSLE" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -907,85 +907,103 @@
     <ScalarVariable name="base.torque[3]" valueReference="278" description="torque about B&apos;s origin the mechanism exerts on the base, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="279" description="mass of the mechanism (every body but the base) (kg)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.biasForce[1]" valueReference="279" description="the part of base.force not proportional to the base&apos;s accelerations: base.force at base.alpha = 0, base.accel = 0 (for a bus that integrates the mechanism&apos;s rigid inertia with its own), base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.biasForce[2]" valueReference="280" description="the part of base.force not proportional to the base&apos;s accelerations: base.force at base.alpha = 0, base.accel = 0 (for a bus that integrates the mechanism&apos;s rigid inertia with its own), base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.biasForce[3]" valueReference="281" description="the part of base.force not proportional to the base&apos;s accelerations: base.force at base.alpha = 0, base.accel = 0 (for a bus that integrates the mechanism&apos;s rigid inertia with its own), base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.biasTorque[1]" valueReference="282" description="the part of base.torque not proportional to the base&apos;s accelerations: base.torque at base.alpha = 0, base.accel = 0, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.biasTorque[2]" valueReference="283" description="the part of base.torque not proportional to the base&apos;s accelerations: base.torque at base.alpha = 0, base.accel = 0, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.biasTorque[3]" valueReference="284" description="the part of base.torque not proportional to the base&apos;s accelerations: base.torque at base.alpha = 0, base.accel = 0, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass" valueReference="285" description="mass of the mechanism (every body but the base) (kg)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="com[1]" valueReference="280" description="centre of mass of the mechanism, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com[1]" valueReference="286" description="centre of mass of the mechanism, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com[2]" valueReference="281" description="centre of mass of the mechanism, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com[2]" valueReference="287" description="centre of mass of the mechanism, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="com[3]" valueReference="282" description="centre of mass of the mechanism, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="com[3]" valueReference="288" description="centre of mass of the mechanism, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="comRate[1]" valueReference="283" description="rate of the centre of mass relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comRate[1]" valueReference="289" description="rate of the centre of mass relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="comRate[2]" valueReference="284" description="rate of the centre of mass relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comRate[2]" valueReference="290" description="rate of the centre of mass relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="comRate[3]" valueReference="285" description="rate of the centre of mass relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comRate[3]" valueReference="291" description="rate of the centre of mass relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[1]" valueReference="286" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[1]" valueReference="292" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[2]" valueReference="287" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[2]" valueReference="293" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[3]" valueReference="288" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[3]" valueReference="294" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[4]" valueReference="289" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[4]" valueReference="295" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[5]" valueReference="290" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[5]" valueReference="296" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[6]" valueReference="291" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertia[6]" valueReference="297" description="inertia tensor of the mechanism about B&apos;s origin, base frame B, elements (I_xx, I_yy, I_zz, I_xy, I_yz, I_zx) (products of inertia carry the minus sign), component 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[1]" valueReference="292" description="rate of the inertia tensor relative to B, elements as inertia, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[1]" valueReference="298" description="rate of the inertia tensor relative to B, elements as inertia, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[2]" valueReference="293" description="rate of the inertia tensor relative to B, elements as inertia, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[2]" valueReference="299" description="rate of the inertia tensor relative to B, elements as inertia, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[3]" valueReference="294" description="rate of the inertia tensor relative to B, elements as inertia, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[3]" valueReference="300" description="rate of the inertia tensor relative to B, elements as inertia, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[4]" valueReference="295" description="rate of the inertia tensor relative to B, elements as inertia, component 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[4]" valueReference="301" description="rate of the inertia tensor relative to B, elements as inertia, component 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[5]" valueReference="296" description="rate of the inertia tensor relative to B, elements as inertia, component 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[5]" valueReference="302" description="rate of the inertia tensor relative to B, elements as inertia, component 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="inertiaRate[6]" valueReference="297" description="rate of the inertia tensor relative to B, elements as inertia, component 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="inertiaRate[6]" valueReference="303" description="rate of the inertia tensor relative to B, elements as inertia, component 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
-    <ScalarVariable name="momentum[1]" valueReference="298" description="linear momentum of the mechanism relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="momentum[1]" valueReference="304" description="linear momentum of the mechanism relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="momentum[2]" valueReference="299" description="linear momentum of the mechanism relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="momentum[2]" valueReference="305" description="linear momentum of the mechanism relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="momentum[3]" valueReference="300" description="linear momentum of the mechanism relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="momentum[3]" valueReference="306" description="linear momentum of the mechanism relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="angularMomentum[1]" valueReference="301" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularMomentum[1]" valueReference="307" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="angularMomentum[2]" valueReference="302" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularMomentum[2]" valueReference="308" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="angularMomentum[3]" valueReference="303" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angularMomentum[3]" valueReference="309" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="triangle.side" valueReference="304" description="Side of the equilateral triangle of hub centres, 2 l1 + 2 l sin(beta) (deployment measure)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="triangle.side" valueReference="310" description="Side of the equilateral triangle of hub centres, 2 l1 + 2 l sin(beta) (deployment measure)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="triangle.height" valueReference="305" description="Height between the bottom and the top hubs, 2 l cos(beta) (deployment measure)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="triangle.height" valueReference="311" description="Height between the bottom and the top hubs, 2 l cos(beta) (deployment measure)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1263,6 +1281,12 @@
       <Unknown index="304" dependencies=""/>
       <Unknown index="305" dependencies=""/>
       <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="35" dependencies="1 11 22"/>
@@ -1510,33 +1534,39 @@
       <Unknown index="277" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
       <Unknown index="278" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
       <Unknown index="279" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
-      <Unknown index="280" dependencies="2 3 6 7"/>
-      <Unknown index="281" dependencies="1 2 3 6 7 11 22"/>
-      <Unknown index="282" dependencies="1 2 3 6 7 11 22"/>
-      <Unknown index="283" dependencies="1 2 3 6 7 11 22"/>
-      <Unknown index="284" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
-      <Unknown index="285" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
-      <Unknown index="286" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
-      <Unknown index="287" dependencies="1 2 3 4 5 6 7 11 22"/>
-      <Unknown index="288" dependencies="1 2 3 4 5 6 7 11 22"/>
-      <Unknown index="289" dependencies="1 2 3 4 5 6 7 11 22"/>
-      <Unknown index="290" dependencies="1 2 3 4 5 6 7 11 22"/>
-      <Unknown index="291" dependencies="1 2 3 4 5 6 7 11 22"/>
-      <Unknown index="292" dependencies="1 2 3 4 5 6 7 11 22"/>
-      <Unknown index="293" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
-      <Unknown index="294" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
-      <Unknown index="295" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
-      <Unknown index="296" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
-      <Unknown index="297" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
-      <Unknown index="298" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
-      <Unknown index="299" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
-      <Unknown index="300" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
-      <Unknown index="301" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
+      <Unknown index="280" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="281" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="282" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="283" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="284" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="285" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="286" dependencies="2 3 6 7"/>
+      <Unknown index="287" dependencies="1 2 3 6 7 11 22"/>
+      <Unknown index="288" dependencies="1 2 3 6 7 11 22"/>
+      <Unknown index="289" dependencies="1 2 3 6 7 11 22"/>
+      <Unknown index="290" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
+      <Unknown index="291" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
+      <Unknown index="292" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
+      <Unknown index="293" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="294" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="295" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="296" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="297" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="298" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="299" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
+      <Unknown index="300" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
+      <Unknown index="301" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
       <Unknown index="302" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
       <Unknown index="303" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
       <Unknown index="304" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
-      <Unknown index="305" dependencies="1 2 3 11 22"/>
-      <Unknown index="306" dependencies="1 2 3 11 22"/>
+      <Unknown index="305" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
+      <Unknown index="306" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
+      <Unknown index="307" dependencies="1 2 3 6 7 11 12 20 21 22 23"/>
+      <Unknown index="308" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
+      <Unknown index="309" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
+      <Unknown index="310" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
+      <Unknown index="311" dependencies="1 2 3 11 22"/>
+      <Unknown index="312" dependencies="1 2 3 11 22"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

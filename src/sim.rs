@@ -875,7 +875,7 @@ pub const PER_BODY: usize = 19;
 /// The coupling outputs of SPEC §4, in layout order after the bodies: in the base frame B,
 /// about its origin, SI units (see [`crate::dynamics::base`]). The mechanism's two deployment
 /// measures ([`Mechanism::measures`]) follow them.
-pub const COUPLING_QUANTITIES: [BodyQuantity; 9] = [
+pub const COUPLING_QUANTITIES: [BodyQuantity; 11] = [
     BodyQuantity {
         name: "base.force",
         len: 3,
@@ -889,6 +889,23 @@ pub const COUPLING_QUANTITIES: [BodyQuantity; 9] = [
         unit: "N.m",
         order: 2,
         description: "torque about B's origin the mechanism exerts on the base, base frame B",
+    },
+    BodyQuantity {
+        name: "base.biasForce",
+        len: 3,
+        unit: "N",
+        order: 2,
+        description: "the part of base.force not proportional to the base's accelerations: \
+                      base.force at base.alpha = 0, base.accel = 0 (for a bus that integrates \
+                      the mechanism's rigid inertia with its own), base frame B",
+    },
+    BodyQuantity {
+        name: "base.biasTorque",
+        len: 3,
+        unit: "N.m",
+        order: 2,
+        description: "the part of base.torque not proportional to the base's accelerations: \
+                      base.torque at base.alpha = 0, base.accel = 0, base frame B",
     },
     BodyQuantity {
         name: "mass",
@@ -945,7 +962,7 @@ pub const COUPLING_QUANTITIES: [BodyQuantity; 9] = [
 ];
 
 /// Values of the coupling block: [`COUPLING_QUANTITIES`] then the two deployment measures.
-pub const COUPLING_LEN: usize = 33;
+pub const COUPLING_LEN: usize = 39;
 
 /// Slots of the drive quantities at the start of the output layout.
 pub mod slot {
@@ -1186,7 +1203,7 @@ impl Simulation {
             chunk.copy_from_slice(&values);
         }
         let measures = (self.measure)(&data.placement, self.sides);
-        tail.copy_from_slice(&coupling_block(&sums, measures));
+        tail.copy_from_slice(&coupling_block(&sums, base, measures));
         Ok(())
     }
 
@@ -1239,17 +1256,27 @@ impl Simulation {
 
 /// The coupling block of the outputs (SPEC §4) in [`COUPLING_QUANTITIES`] order, then the
 /// deployment measures.
-fn coupling_block(sums: &CouplingSums, (m1, m2): (f64, f64)) -> [f64; COUPLING_LEN] {
+fn coupling_block(
+    sums: &CouplingSums,
+    base: &BaseMotion,
+    (m1, m2): (f64, f64),
+) -> [f64; COUPLING_LEN] {
     let w = sums.base_wrench();
     let mp = sums.mass_properties();
     let (f, n) = (w.force(), w.moment());
+    // The base's accelerations enter the wrench as those of a rigid body with the mechanism's
+    // mass properties: −[I_O α + m c × a_O; m (a_O + α × c)] (see `dynamics::base`).
+    let (al, acc) = (base.alpha, base.accel);
+    let mc = mp.com * mp.mass;
+    let fb = f + acc * mp.mass + al.cross(&mc);
+    let nb = n + mp.inertia * al + mc.cross(&acc);
     let (c, cr, p, h) = (mp.com, mp.com_rate, mp.momentum, mp.angular_momentum);
     let i6 = MassProperties::inertia6(&mp.inertia);
     let ir6 = MassProperties::inertia6(&mp.inertia_rate);
     [
-        f.x, f.y, f.z, n.x, n.y, n.z, mp.mass, c.x, c.y, c.z, cr.x, cr.y, cr.z, i6[0], i6[1],
-        i6[2], i6[3], i6[4], i6[5], ir6[0], ir6[1], ir6[2], ir6[3], ir6[4], ir6[5], p.x, p.y, p.z,
-        h.x, h.y, h.z, m1, m2,
+        f.x, f.y, f.z, n.x, n.y, n.z, fb.x, fb.y, fb.z, nb.x, nb.y, nb.z, mp.mass, c.x, c.y, c.z,
+        cr.x, cr.y, cr.z, i6[0], i6[1], i6[2], i6[3], i6[4], i6[5], ir6[0], ir6[1], ir6[2], ir6[3],
+        ir6[4], ir6[5], p.x, p.y, p.z, h.x, h.y, h.z, m1, m2,
     ]
 }
 

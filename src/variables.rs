@@ -18,8 +18,9 @@
 //!   [`crate::sim`]).
 //! - SPEC §4 coupling ports: inputs `base.omega[1..3]`, `base.alpha[1..3]`, `base.accel[1..3]`
 //!   (start 0: a fixed base); outputs [`crate::sim::COUPLING_QUANTITIES`] (`base.force[1..3]`,
-//!   `base.torque[1..3]`, `mass`, `com[1..3]`, `comRate[1..3]`, `inertia[1..6]`,
-//!   `inertiaRate[1..6]`, `momentum[1..3]`, `angularMomentum[1..3]`) and the mechanism's two
+//!   `base.torque[1..3]`, `base.biasForce[1..3]`, `base.biasTorque[1..3]`, `mass`, `com[1..3]`,
+//!   `comRate[1..3]`, `inertia[1..6]`, `inertiaRate[1..6]`, `momentum[1..3]`,
+//!   `angularMomentum[1..3]`) and the mechanism's two
 //!   deployment measures (`triangle.side`, `triangle.height`; `aperture.diameter`,
 //!   `aperture.height`), base frame B.
 //!
@@ -816,7 +817,9 @@ impl VariableTable {
                         let name = q.map_or("measure", |q| q.name);
                         let order = q.map_or(0, |q| q.order);
                         let classes = match name {
-                            "base.force" | "base.torque" => vec![Geometry, Section, Mass, Gravity],
+                            "base.force" | "base.torque" | "base.biasForce" | "base.biasTorque" => {
+                                vec![Geometry, Section, Mass, Gravity]
+                            }
                             "inertia" | "inertiaRate" | "angularMomentum" => {
                                 vec![Geometry, Section, Mass]
                             }

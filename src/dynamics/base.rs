@@ -90,16 +90,24 @@ fn mechanism_bodies(model: &Model) -> impl Iterator<Item = BodyId> + '_ {
 /// The mass properties, momenta and the load on the base, summed body by body: what
 /// [`mass_properties`] and [`base_wrench`] return, for a caller that visits every body anyway
 /// (the FMU's evaluation of the body outputs) and so computes each [`BodyMotion`] once.
+///
+/// The symmetric tensors are accumulated by parts and assembled once: the inertia as
+/// `(Σ m|c|²) E − Σ m c cᵀ + Σ I_c`, its rate as `(Σ 2m c·v) E + H + Hᵀ` with
+/// `H = Σ ([ω]× I_c − m v cᵀ)` (since `I_c` is symmetric, `−I_c [ω]× = ([ω]× I_c)ᵀ`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CouplingSums {
     mass: f64,
     first: Vector3<f64>,
     first_rate: Vector3<f64>,
-    inertia: Matrix3<f64>,
-    inertia_rate: Matrix3<f64>,
+    second: f64,
+    outer: Matrix3<f64>,
+    central: Matrix3<f64>,
+    second_rate: f64,
+    rate_half: Matrix3<f64>,
     angular_momentum: Vector3<f64>,
-    /// Σ of the wrenches the bodies need (about B's origin).
-    load: Wrench,
+    /// Σ of the wrenches `[n; f]` the bodies need (about B's origin).
+    moment: Vector3<f64>,
+    force: Vector3<f64>,
 }
 
 impl Default for CouplingSums {
@@ -108,10 +116,14 @@ impl Default for CouplingSums {
             mass: 0.0,
             first: Vector3::zeros(),
             first_rate: Vector3::zeros(),
-            inertia: Matrix3::zeros(),
-            inertia_rate: Matrix3::zeros(),
+            second: 0.0,
+            outer: Matrix3::zeros(),
+            central: Matrix3::zeros(),
+            second_rate: 0.0,
+            rate_half: Matrix3::zeros(),
             angular_momentum: Vector3::zeros(),
-            load: Wrench::zero(),
+            moment: Vector3::zeros(),
+            force: Vector3::zeros(),
         }
     }
 }
@@ -121,27 +133,37 @@ impl CouplingSums {
     /// relative to B.
     pub fn add(&mut self, model: &Model, si: &SpatialInertia, m: &BodyMotion, base: &BaseMotion) {
         let mass = si.mass;
+        let ic = &si.inertia_c;
         let c = si.com.coords;
         let v = m.com_velocity;
         let w = m.twist.angular();
+        let (mc, mv) = (c * mass, v * mass);
+        let icw = ic * w;
         self.mass += mass;
-        self.first += c * mass;
-        self.first_rate += v * mass;
-        self.inertia +=
-            (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * mass + si.inertia_c;
-        let wx = crate::screw::skew(&w);
-        self.inertia_rate +=
-            (Matrix3::identity() * (2.0 * c.dot(&v)) - v * c.transpose() - c * v.transpose())
-                * mass
-                + wx * si.inertia_c
-                - si.inertia_c * wx;
-        self.angular_momentum += c.cross(&(v * mass)) + si.inertia_c * w;
-        self.load += if base.is_zero() {
-            // The fixed-base Newton–Euler wrench, as `dynamics::body_wrench` computes it.
-            si.newton_euler(&m.twist, &m.twist_derivative) - si.gravity_wrench(&model.gravity)
+        self.first += mc;
+        self.first_rate += mv;
+        self.second += mc.dot(&c);
+        self.outer += mc * c.transpose();
+        self.central += ic;
+        self.second_rate += 2.0 * mc.dot(&v);
+        let wx_ic = Matrix3::from_columns(&[
+            w.cross(&ic.column(0)),
+            w.cross(&ic.column(1)),
+            w.cross(&ic.column(2)),
+        ]);
+        self.rate_half += wx_ic - mv * c.transpose();
+        self.angular_momentum += c.cross(&mv) + icw;
+        let (n, f) = if base.is_zero() {
+            // `moving_wrench` with the base terms (all exactly zero) left out.
+            let f = (m.com_acceleration - model.gravity) * mass;
+            let alpha = m.twist_derivative.angular();
+            (c.cross(&f) + ic * alpha + w.cross(&icw), f)
         } else {
-            moving_wrench(model, si, m, base)
+            let wr = moving_wrench(model, si, m, base);
+            (wr.moment(), wr.force())
         };
+        self.moment += n;
+        self.force += f;
     }
 
     /// The mass properties and momenta of the bodies added.
@@ -154,9 +176,11 @@ impl CouplingSums {
         MassProperties {
             mass: self.mass,
             com,
-            inertia: self.inertia,
+            inertia: Matrix3::identity() * self.second - self.outer + self.central,
             com_rate,
-            inertia_rate: self.inertia_rate,
+            inertia_rate: Matrix3::identity() * self.second_rate
+                + self.rate_half
+                + self.rate_half.transpose(),
             momentum: self.first_rate,
             angular_momentum: self.angular_momentum,
         }
@@ -164,7 +188,7 @@ impl CouplingSums {
 
     /// The wrench `[torque about B's origin; force]` the bodies added exert on the base.
     pub fn base_wrench(&self) -> Wrench {
-        -self.load
+        Wrench::new(-self.moment, -self.force)
     }
 }
 

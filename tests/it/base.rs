@@ -110,7 +110,7 @@ fn fixed_base_wrench_is_gravity_minus_the_rate_of_momentum() {
 }
 
 #[test]
-fn zero_base_motion_gives_the_fixed_base_results_bit_for_bit() {
+fn zero_base_motion_gives_the_fixed_base_results() {
     let m = sle3::build(&TripleSleParams::default()).unwrap();
     let d = at(&m, 0.8);
     let zero = BaseMotion::default();
@@ -122,7 +122,10 @@ fn zero_base_motion_gives_the_fixed_base_results_bit_for_bit() {
     for b in 1..m.nbodies() {
         sum += body_wrench(&m, &d, BodyId(b as u32), 0.4, -0.3);
     }
-    assert_eq!(base_wrench(&m, &d, 0.4, -0.3, &zero), -sum);
+    // The base wrench sums `c × f + I_c α + ω × I_c ω` per body rather than the spatial
+    // Newton–Euler form: equal to rounding of the ~50 N·m terms.
+    let w = base_wrench(&m, &d, 0.4, -0.3, &zero);
+    assert!((w.as_vector() + sum.as_vector()).amax() <= 1e-13 * sum.as_vector().amax());
 }
 
 #[test]

@@ -273,6 +273,27 @@ fn base_rotation_reaches_the_inverse_dynamics() {
         let (bf, bn) = (vec3(&f, "base.force"), vec3(&f, "base.torque"));
         assert!((bf - w.force()).norm() <= tol * (1.0 + bf.norm()));
         assert!((bn - w.moment()).norm() <= tol * (1.0 + bn.norm()));
+        // The bias wrench: the engine's wrench with the base's accelerations set to zero.
+        let spin = BaseMotion {
+            omega: base.omega,
+            ..BaseMotion::default()
+        };
+        let w0 = base::base_wrench(&model, &data, qd1, qdd, &spin);
+        let (cf, cn) = (vec3(&f, "base.biasForce"), vec3(&f, "base.biasTorque"));
+        assert!(
+            (cf - w0.force()).norm() <= tol * (1.0 + bf.norm()),
+            "{cf} vs {}",
+            w0.force()
+        );
+        assert!(
+            (cn - w0.moment()).norm() <= tol * (1.0 + bn.norm()),
+            "{cn} vs {}",
+            w0.moment()
+        );
+        assert!(
+            (cf - bf).norm() > 1e3 * tol * (1.0 + bf.norm()),
+            "the accelerations matter"
+        );
     }
 }
 
