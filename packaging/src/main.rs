@@ -6,7 +6,9 @@
 //!   and `documentation/index.html` into `target/fmu/<modelIdentifier>.fmu`.
 //! - `cargo xtask run`: the README's main job: the FMUs, the CLI's default deployments into
 //!   `out/`, each FMU's default experiment through fmpy into `out/fmu/` (CSV and SVG plots), and
-//!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`.
+//!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
+//!   attitude-coupling example `examples/attitude_coupling.py` (hoop on the spacecraft bus, both
+//!   drives) into `out/coupling/`.
 //! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv and
 //!   `pytest tests/python`.
 //!
@@ -258,7 +260,7 @@ fn run_main_job() -> Res<()> {
             &out.join(format!("{}_inputs.csv", mech.model_identifier)),
         )?;
     }
-    let mut cmd = Command::new(py);
+    let mut cmd = Command::new(&py);
     cmd.arg("packaging/run_fmus.py").arg("--out").arg(&out);
     for f in &fmus {
         cmd.arg(f);
@@ -267,12 +269,23 @@ fn run_main_job() -> Res<()> {
     let example = root().join("examples/torque_deployment.py");
     let torque_out = root().join("out/torque");
     run(
-        Command::new(venv_python()?)
+        Command::new(&py)
             .arg(&example)
             .arg("--out")
             .arg(&torque_out),
         "examples/torque_deployment.py (torque-driven hoop deployments)",
     )?;
+    let coupling = root().join("examples/attitude_coupling.py");
+    let coupling_out = root().join("out/coupling");
+    for drive in ["spring", "cycloidal"] {
+        run(
+            Command::new(&py)
+                .arg(&coupling)
+                .args(["--drive", drive, "--out"])
+                .arg(&coupling_out),
+            &format!("examples/attitude_coupling.py --drive {drive} (hoop on the spacecraft bus)"),
+        )?;
+    }
     println!("xtask: main job done: FMUs in target/fmu/, results in out/");
     Ok(())
 }

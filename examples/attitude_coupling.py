@@ -1,0 +1,413 @@
+"""Attitude coupling: the double-hoop truss (DoubleHoopTruss.fmu) deploying on a free-floating
+spacecraft bus (SpacecraftBus.fmu), co-simulated by an explicit fmpy master loop (SPEC §4 ports).
+
+Wiring (all in the base frame B, which is the bus body frame at its attachment point):
+
+    hoop base.force[1..3], base.torque[1..3]  ->  bus force[1..3], torque[1..3]
+    bus omega[1..3], alpha[1..3], accel[1..3] ->  hoop base.omega[1..3], base.alpha[1..3], base.accel[1..3]
+
+Drive of the hoop (`--drive`):
+- `spring` (default): torque-driven (driveMode = 1) by the FMU's drive model, a preloaded damped
+  torsion spring (`spring_preload` 0.4 N·m, `spring_stiffness` 0.05 N·m/rad, `damping`
+  2 N·m·s/rad, reference = start = 10°, at rest); it deploys and latches at theta = phi.
+- `cycloidal`: motion-driven (driveMode = 0) by SPEC §2's default profile, 10° -> 118° in 120 s,
+  rest to rest; the master sets angle_in, speed_in, accel_in at the start of every step.
+
+The master steps both FMUs with FMU2Slave at a fixed communication step (`--step`, 10 ms):
+Gauss-Seidel by default (the hoop steps first from the bus's outputs at t, the bus then steps
+with the hoop's wrench at t + h held), or Jacobi (`--scheme jacobi`: both step from the other's
+outputs at t, as fmpy's SSP runner and fmucontainer's default mode do).
+
+Total angular momentum about the inertial origin, in I (TEAM.md; derived in `total_momentum`):
+R = the bus attitude (B -> I), r_O, v_O = attach.position/velocity, omega in B, and the hoop's
+m, c, I_O, p, h (mass, com, inertia, momentum, angularMomentum, all in B, about B's origin):
+
+    P_mech = R (m (R^T v_O + omega x c) + p)
+    H_mech = R (h + I_O omega + m c x (R^T v_O)) + r_O x P_mech
+    H_total = bus.angularMomentum + H_mech,   P_total = bus.momentum + P_mech
+
+Both stay 0 for the free-floating system up to the co-simulation's O(h) error, except at the
+latch: the hoop stops within one step and the impulse of that stop is not in the instantaneous
+base wrench the bus receives, so H_total jumps there by that step's unbalanced impulse (the
+summary prints the largest |H_total| before and after the latch separately).
+
+Writes into `--out` (default out/coupling/): attitude_coupling_<drive>.csv, .png (bus attitude,
+rate, interface torque, momentum), and the same system as attitude_coupling.ssp (run by
+`fmpy.ssp.simulation.simulate_ssp`) and attitude_coupling.json (fmucontainer's description).
+Run after `cargo xtask fmu`:
+
+    .venv/bin/python examples/attitude_coupling.py [--drive spring|cycloidal] [--out DIR]
+"""
+
+import argparse
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from cosim_files import System, write_ssp  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+FMU_DIR = ROOT / "target" / "fmu"
+HOOP_FMU = FMU_DIR / "DoubleHoopTruss.fmu"
+BUS_FMU = FMU_DIR / "SpacecraftBus.fmu"
+
+THETA0 = math.radians(10.0)
+THETA1 = math.radians(118.0)
+T_PROFILE = 120.0
+
+# The spring deployment of examples/torque_deployment.py (it latches at phi within 120 s).
+SPRING = {
+    "angle_start": THETA0,
+    "speed_start": 0.0,
+    "spring_preload": 0.4,
+    "spring_stiffness": 0.05,
+    "spring_reference": THETA0,
+    "damping": 2.0,
+}
+
+
+def vec(name, n):
+    return [f"{name}[{i}]" for i in range(1, n + 1)]
+
+
+# SPEC §4 / TEAM.md port names.
+WRENCH = vec("base.force", 3) + vec("base.torque", 3)
+BASE_IN = vec("base.omega", 3) + vec("base.alpha", 3) + vec("base.accel", 3)
+BUS_IN = vec("force", 3) + vec("torque", 3)
+BUS_MOTION = vec("omega", 3) + vec("alpha", 3) + vec("accel", 3)
+MASS_PROPS = ["mass"] + vec("com", 3) + vec("inertia", 6) + vec("momentum", 3) + vec("angularMomentum", 3)
+HOOP_OUT = WRENCH + MASS_PROPS + ["angle", "speed", "torque", "aperture.diameter", "aperture.height"]
+BUS_OUT = (
+    BUS_MOTION
+    + vec("quaternion", 4)
+    + vec("attach.position", 3)
+    + vec("attach.velocity", 3)
+    + vec("momentum", 3)
+    + vec("angularMomentum", 3)
+    + vec("position", 3)
+    + vec("velocity", 3)
+)
+
+
+def cycloidal(t):
+    """SPEC §2's default profile: angle, rate, acceleration (rad, rad/s, rad/s²) at t."""
+    if t >= T_PROFILE:
+        return THETA1, 0.0, 0.0
+    w = 2 * math.pi / T_PROFILE
+    span = THETA1 - THETA0
+    return (
+        THETA0 + span * (t / T_PROFILE - math.sin(w * t) / (2 * math.pi)),
+        span / T_PROFILE * (1 - math.cos(w * t)),
+        span / T_PROFILE * w * math.sin(w * t),
+    )
+
+
+class Slave:
+    """One FMU instance stepped by hand, with optional timing of every FMI call."""
+
+    def __init__(self, fmu_path, name, integers=None, reals=None, timers=None):
+        md = read_model_description(str(fmu_path))
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.unzipdir = extract(str(fmu_path))
+        self.fmu = FMU2Slave(
+            guid=md.guid, unzipDirectory=self.unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name
+        )
+        self.name = name
+        self.timers = timers
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        if integers:
+            self.fmu.setInteger(self.refs(integers), list(integers.values()))
+        if reals:
+            self.fmu.setReal(self.refs(reals), [float(x) for x in reals.values()])
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+    def refs(self, names):
+        missing = [n for n in names if n not in self.vr]
+        if missing:
+            raise SystemExit(f"{self.name}: the FMU has no variable {missing[0]!r} (SPEC §4 ports missing?)")
+        return [self.vr[n] for n in names]
+
+    def _timed(self, what, f, *args):
+        if self.timers is None:
+            return f(*args)
+        t0 = time.perf_counter()
+        r = f(*args)
+        key = (self.name, what)
+        self.timers[key] = self.timers.get(key, 0.0) + time.perf_counter() - t0
+        return r
+
+    def get(self, refs):
+        return self._timed("getReal", self.fmu.getReal, refs)
+
+    def set(self, refs, values):
+        self._timed("setReal", self.fmu.setReal, refs, values)
+
+    def step(self, t, h):
+        self._timed("doStep", self.fmu.doStep, t, h)
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def run_coupled(
+    drive="spring",
+    h=0.01,
+    stop=120.0,
+    scheme="gauss-seidel",
+    first_inputs="initial",
+    hoop_params=None,
+    bus_params=None,
+    hoop_fmu=HOOP_FMU,
+    bus_fmu=BUS_FMU,
+    timers=None,
+):
+    """Co-simulate bus + hoop; returns a dict of arrays (one row per communication point, t = 0
+    included): time, every HOOP_OUT and BUS_OUT name (hoop outputs as `hoop.<name>`, bus outputs
+    as `bus.<name>`).
+
+    first_inputs = "zero" feeds 0.0 to every coupling input at the first step instead of the
+    other FMU's initial outputs (what fmpy's SSP runner does). `timers`, if a dict, accumulates the
+    wall time of every FMI call by (instance, call)."""
+    if drive not in ("spring", "cycloidal"):
+        raise ValueError(f"drive must be spring or cycloidal, not {drive!r}")
+    if scheme not in ("gauss-seidel", "jacobi"):
+        raise ValueError(f"scheme must be gauss-seidel or jacobi, not {scheme!r}")
+    params = dict(SPRING) if drive == "spring" else {}
+    params.update(hoop_params or {})
+    hoop = Slave(hoop_fmu, "hoop", {"driveMode": 1 if drive == "spring" else 0}, params, timers)
+    bus = Slave(bus_fmu, "bus", None, bus_params or {}, timers)
+    hoop_out, bus_out = hoop.refs(HOOP_OUT), bus.refs(BUS_OUT)
+    base_in, bus_in = hoop.refs(BASE_IN), bus.refs(BUS_IN)
+    motion_in = hoop.refs(["angle_in", "speed_in", "accel_in"])
+    nw, nm = len(WRENCH), len(BUS_MOTION)  # WRENCH and BUS_MOTION lead HOOP_OUT and BUS_OUT
+
+    n = int(round(stop / h))
+    y_hoop = np.empty((n + 1, len(HOOP_OUT)))
+    y_bus = np.empty((n + 1, len(BUS_OUT)))
+    if drive == "cycloidal":
+        hoop.set(motion_in, list(cycloidal(0.0)))
+    y_hoop[0] = hoop.get(hoop_out)
+    y_bus[0] = bus.get(bus_out)
+    wrench = [0.0] * nw if first_inputs == "zero" else list(y_hoop[0, :nw])
+    motion = [0.0] * nm if first_inputs == "zero" else list(y_bus[0, :nm])
+    for k in range(n):
+        t = k * h
+        hoop.set(base_in, motion)
+        if drive == "cycloidal":
+            hoop.set(motion_in, list(cycloidal(t)))
+        if scheme == "jacobi":
+            bus.set(bus_in, wrench)
+        hoop.step(t, h)
+        y_hoop[k + 1] = hoop.get(hoop_out)
+        wrench = list(y_hoop[k + 1, :nw])
+        if scheme == "gauss-seidel":
+            bus.set(bus_in, wrench)
+        bus.step(t, h)
+        y_bus[k + 1] = bus.get(bus_out)
+        motion = list(y_bus[k + 1, :nm])
+    hoop.close()
+    bus.close()
+    res = {"time": np.arange(n + 1) * h}
+    for j, name in enumerate(HOOP_OUT):
+        res["hoop." + name] = y_hoop[:, j]
+    for j, name in enumerate(BUS_OUT):
+        res["bus." + name] = y_bus[:, j]
+    return res
+
+
+def rotation(q):
+    """Rotation matrices (n, 3, 3) of unit quaternions q = (w, x, y, z) (n, 4), B -> I."""
+    w, x, y, z = q.T
+    return np.stack(
+        [
+            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+        ],
+        -2,
+    )
+
+
+def inertia_tensor(el):
+    """(n, 3, 3) tensors from (n, 6) elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx."""
+    xx, yy, zz, xy, yz, zx = el.T
+    return np.stack([np.stack([xx, xy, zx], -1), np.stack([xy, yy, yz], -1), np.stack([zx, yz, zz], -1)], -2)
+
+
+def col(res, prefix, name, n):
+    return np.stack([res[f"{prefix}.{name}[{i}]"] for i in range(1, n + 1)], -1)
+
+
+def total_momentum(res):
+    """Total linear and angular momentum (n, 3) of bus + hoop, in I, about I's origin.
+
+    Derivation: a point of the mechanism at rho (in B, relative to B's origin O, moving relative
+    to B at rho') is at x = r_O + R rho in I, with velocity v_O + R (omega x rho + rho').
+    Summing m v gives P_mech = R (m R^T v_O + omega x m c + p) with p = sum m rho'. Summing
+    x x m v (plus the bodies' spin R_i I_i w_i) gives r_O x P_mech + R (m c x R^T v_O + I_O omega + h),
+    where I_O omega collects every body's part from the base's rotation (points and spin) and h
+    the part relative to B (about O): the mechanism's `angularMomentum` output."""
+    R = rotation(col(res, "bus", "quaternion", 4))
+    omega = col(res, "bus", "omega", 3)
+    r_o = col(res, "bus", "attach.position", 3)
+    v_o = col(res, "bus", "attach.velocity", 3)
+    m = res["hoop.mass"][:, None]
+    c = col(res, "hoop", "com", 3)
+    i_o = inertia_tensor(col(res, "hoop", "inertia", 6))
+    p = col(res, "hoop", "momentum", 3)
+    h = col(res, "hoop", "angularMomentum", 3)
+    v_o_b = np.einsum("nji,nj->ni", R, v_o)  # R^T v_O
+    p_mech = np.einsum("nij,nj->ni", R, m * v_o_b + m * np.cross(omega, c) + p)
+    h_mech = np.einsum("nij,nj->ni", R, h + np.einsum("nij,nj->ni", i_o, omega) + m * np.cross(c, v_o_b)) + np.cross(r_o, p_mech)
+    return col(res, "bus", "momentum", 3) + p_mech, col(res, "bus", "angularMomentum", 3) + h_mech
+
+
+def attitude_angle(res):
+    """Rotation angle (rad) of the bus attitude from its start, 2 atan2(|q_xyz|, |q_w|)."""
+    q = col(res, "bus", "quaternion", 4)
+    return 2 * np.arctan2(np.linalg.norm(q[:, 1:], axis=1), np.abs(q[:, 0]))
+
+
+def coupled_system(drive="spring", hoop_fmu=HOOP_FMU, bus_fmu=BUS_FMU, hoop_params=None):
+    """The same system for an SSP file / an fmucontainer: every coupling input connected; the
+    torque-driven hoop only (see cosim_files: fmpy's SSP runner feeds 0.0 to every connected
+    input at the first step, and a motion-driven hoop refuses angle_in = 0)."""
+    if drive != "spring":
+        raise ValueError("the SSP / container system is the torque-driven (spring) one")
+    params = {("hoop", "driveMode"): 1}
+    for k, v in {**SPRING, **(hoop_params or {})}.items():
+        params[("hoop", k)] = float(v)
+    conns = [(("hoop", a), ("bus", b)) for a, b in zip(WRENCH, BUS_IN)]
+    conns += [(("bus", a), ("hoop", b)) for a, b in zip(BUS_MOTION, BASE_IN)]
+    outs = [("hoop", n) for n in HOOP_OUT if n not in WRENCH] + [("bus", n) for n in BUS_OUT if n not in BUS_MOTION]
+    return System(
+        name="attitude_coupling",
+        components={"hoop": str(hoop_fmu), "bus": str(bus_fmu)},
+        parameters=params,
+        connections=conns,
+        outputs=outs,
+        order=["hoop", "bus"],
+    )
+
+
+def write_csv(path, res):
+    names = list(res)
+    data = np.stack([res[k] for k in names], -1)
+    with open(path, "w") as f:
+        f.write(",".join(names) + "\n")
+        for row in data:
+            f.write(",".join(repr(float(x)) for x in row) + "\n")
+
+
+def plot(path, res, title):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = res["time"]
+    q = col(res, "bus", "quaternion", 4)
+    w = col(res, "bus", "omega", 3)
+    tau = col(res, "hoop", "base.torque", 3)
+    _, h_tot = total_momentum(res)
+    fig, ax = plt.subplots(5, 1, figsize=(8, 13), sharex=True)
+    ax[0].plot(t, np.degrees(res["hoop.angle"]))
+    ax[0].set_ylabel("hoop θ (deg)")
+    ax2 = ax[1]
+    ax2.plot(t, np.degrees(attitude_angle(res)), "k", label="rotation angle (deg)")
+    ax2.set_ylabel("bus attitude change (deg)")
+    axq = ax2.twinx()
+    for i, lab in enumerate("xyz", start=1):
+        axq.plot(t, q[:, i], "--", lw=0.8, label=f"q_{lab}")
+    axq.set_ylabel("quaternion vector part")
+    ax2.legend(loc="upper left")
+    axq.legend(loc="lower right")
+    for i, lab in enumerate("xyz"):
+        ax[2].plot(t, np.degrees(w[:, i]), label=f"ω_{lab}")
+    ax[2].set_ylabel("bus rate (deg/s, B)")
+    ax[2].legend()
+    for i, lab in enumerate("xyz"):
+        ax[3].plot(t, tau[:, i], label=f"τ_{lab}")
+    ax[3].set_ylabel("interface torque on bus (N·m, B)")
+    ax[3].legend()
+    for i, lab in enumerate("xyz"):
+        ax[4].plot(t, h_tot[:, i], label=f"H_{lab}")
+    ax[4].plot(t, np.linalg.norm(h_tot, axis=1), "k", lw=0.8, label="|H|")
+    ax[4].set_ylabel("total angular momentum (N·m·s, I)")
+    ax[4].set_xlabel("time (s)")
+    ax[4].legend()
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def summary(res, drive):
+    _, h_tot = total_momentum(res)
+    hn = np.linalg.norm(h_tot, axis=1)
+    tau = np.linalg.norm(col(res, "hoop", "base.torque", 3), axis=1)
+    lines = [
+        f"{drive}: final hoop angle {math.degrees(res['hoop.angle'][-1]):.4f} deg, "
+        f"final bus attitude change {math.degrees(attitude_angle(res)[-1]):.6f} deg, "
+        f"final bus rate |omega| {np.linalg.norm(col(res, 'bus', 'omega', 3)[-1]):.3e} rad/s",
+        f"{drive}: peak interface torque |base.torque| {tau.max():.4e} N*m at t = {res['time'][tau.argmax()]:.2f} s",
+    ]
+    if drive == "spring":
+        dth = math.radians(1e-6)
+        phi = res["hoop.angle"].max()
+        latched = np.nonzero(res["hoop.angle"] >= phi - dth)[0]
+        k = latched[0] if len(latched) else len(hn)
+        lines.append(
+            f"{drive}: max |H_total| {hn[:k].max():.3e} N*m*s before the latch (t < {res['time'][min(k, len(hn) - 1)]:.2f} s), "
+            f"{hn[k:].max() if k < len(hn) else float('nan'):.3e} N*m*s after it"
+        )
+    else:
+        lines.append(f"{drive}: max |H_total| {hn.max():.3e} N*m*s")
+    return lines
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--drive", choices=["spring", "cycloidal"], default="spring")
+    parser.add_argument("--scheme", choices=["gauss-seidel", "jacobi"], default="gauss-seidel")
+    parser.add_argument("--step", type=float, default=0.01, help="communication step (s), default 0.01")
+    parser.add_argument("--stop", type=float, default=120.0, help="stop time (s), default 120")
+    parser.add_argument("--out", default=str(ROOT / "out" / "coupling"))
+    args = parser.parse_args()
+    for f in (HOOP_FMU, BUS_FMU):
+        if not f.exists():
+            raise SystemExit(f"{f} missing: run `cargo xtask fmu` first")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    res = run_coupled(args.drive, h=args.step, stop=args.stop, scheme=args.scheme)
+    wall = time.perf_counter() - t0
+    stem = out / f"attitude_coupling_{args.drive}"
+    p_tot, h_tot = total_momentum(res)
+    res["H_total[1]"], res["H_total[2]"], res["H_total[3]"] = h_tot.T
+    res["P_total[1]"], res["P_total[2]"], res["P_total[3]"] = p_tot.T
+    res["bus.attitudeAngle"] = attitude_angle(res)
+    write_csv(stem.with_suffix(".csv"), res)
+    plot(
+        stem.with_suffix(".png"),
+        res,
+        f"DoubleHoopTruss ({args.drive}) on SpacecraftBus, {args.scheme}, h = {args.step * 1e3:g} ms",
+    )
+    for line in summary(res, args.drive):
+        print(line)
+    print(f"{args.drive}: {len(res['time']) - 1} steps of {args.step} s in {wall:.2f} s wall")
+    ssp = write_ssp(out / "attitude_coupling.ssp", coupled_system(), args.stop, args.step)
+    print(f"wrote {stem}.{{csv,png}} and {ssp} (the spring system for fmpy.ssp.simulation.simulate_ssp)")
+
+
+if __name__ == "__main__":
+    main()

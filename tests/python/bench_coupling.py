@@ -1,0 +1,131 @@
+"""Benchmark of the coupled bus + hoop deployment through fmpy (issue 6: 120 s at 10 ms steps in
+under 5 s of wall time; see BENCHMARKS.md, section "Attitude coupling").
+
+Three runs of the same co-simulation (examples/attitude_coupling.py, spring drive, Gauss-Seidel):
+
+1. `run_coupled` as the example runs it, untimed: the wall time of the whole run.
+2. the same with time.perf_counter around every fmpy call (FMU2Slave.doStep/getReal/setReal):
+   the time spent in those calls per (instance, call), the rest being the master's own Python.
+3. a loop with the same calls made on fmpy's ctypes function pointers directly (fmi2DoStep,
+   fmi2GetReal, fmi2SetReal with value-reference and value arrays allocated once), timed the same
+   way: what the FMUs themselves take (plus one ctypes call each); the difference to (2) is
+   fmpy's wrapper (argument conversion, status checks, list building).
+
+usage: .venv/bin/python tests/python/bench_coupling.py [--stop 120] [--step 0.01] [--repeat 3]
+"""
+
+import argparse
+import ctypes
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+import attitude_coupling as ac  # noqa: E402
+
+
+def native_loop(h, stop, timers):
+    """Gauss-Seidel spring loop of run_coupled, on fmpy's raw ctypes entry points."""
+    hoop = ac.Slave(ac.HOOP_FMU, "hoop", {"driveMode": 1}, ac.SPRING)
+    bus = ac.Slave(ac.BUS_FMU, "bus")
+
+    def arrays(slave, names):
+        refs = slave.refs(names)
+        return (ctypes.c_uint * len(refs))(*refs), len(refs), (ctypes.c_double * len(refs))()
+
+    h_out = arrays(hoop, ac.HOOP_OUT)
+    b_out = arrays(bus, ac.BUS_OUT)
+    h_in = arrays(hoop, ac.BASE_IN)
+    b_in = arrays(bus, ac.BUS_IN)
+    nw, nm = len(ac.WRENCH), len(ac.BUS_MOTION)
+    hc, bc = hoop.fmu.component, bus.fmu.component
+    get_h, get_b = hoop.fmu.fmi2GetReal, bus.fmu.fmi2GetReal
+    set_h, set_b = hoop.fmu.fmi2SetReal, bus.fmu.fmi2SetReal
+    step_h, step_b = hoop.fmu.fmi2DoStep, bus.fmu.fmi2DoStep
+    pc = time.perf_counter
+    acc = dict.fromkeys(["hoop setReal", "hoop doStep", "hoop getReal", "bus setReal", "bus doStep", "bus getReal"], 0.0)
+    get_b(bc, b_out[0], b_out[1], b_out[2])
+    n = int(round(stop / h))
+    t_start = pc()
+    for k in range(n):
+        t = k * h
+        for j in range(nm):
+            h_in[2][j] = b_out[2][j]
+        t0 = pc()
+        set_h(hc, h_in[0], h_in[1], h_in[2])
+        t1 = pc()
+        if step_h(hc, t, h, 1) != 0:
+            raise RuntimeError("hoop doStep failed")
+        t2 = pc()
+        get_h(hc, h_out[0], h_out[1], h_out[2])
+        t3 = pc()
+        for j in range(nw):
+            b_in[2][j] = h_out[2][j]
+        t4 = pc()
+        set_b(bc, b_in[0], b_in[1], b_in[2])
+        t5 = pc()
+        if step_b(bc, t, h, 1) != 0:
+            raise RuntimeError("bus doStep failed")
+        t6 = pc()
+        get_b(bc, b_out[0], b_out[1], b_out[2])
+        t7 = pc()
+        acc["hoop setReal"] += t1 - t0
+        acc["hoop doStep"] += t2 - t1
+        acc["hoop getReal"] += t3 - t2
+        acc["bus setReal"] += t5 - t4
+        acc["bus doStep"] += t6 - t5
+        acc["bus getReal"] += t7 - t6
+    total = pc() - t_start
+    angle = h_out[2][ac.HOOP_OUT.index("angle")]
+    hoop.close()
+    bus.close()
+    timers.update(acc)
+    return total, angle
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--stop", type=float, default=120.0)
+    parser.add_argument("--step", type=float, default=0.01)
+    parser.add_argument("--repeat", type=int, default=3)
+    args = parser.parse_args()
+    n = int(round(args.stop / args.step))
+    print(f"coupled bus + hoop (spring, Gauss-Seidel), {args.stop:g} s at {args.step * 1e3:g} ms = {n} steps; best of {args.repeat}")
+    print(f"hoop: set {len(ac.BASE_IN)} + doStep + get {len(ac.HOOP_OUT)} Reals per step; bus: set {len(ac.BUS_IN)} + doStep + get {len(ac.BUS_OUT)}")
+
+    best = min(_timed(lambda: ac.run_coupled("spring", h=args.step, stop=args.stop)) for _ in range(args.repeat))
+    print(f"1. run_coupled (the example's loop): {best:.3f} s wall, {best / n * 1e6:.1f} us per step")
+
+    runs = []
+    for _ in range(args.repeat):
+        timers = {}
+        wall = _timed(lambda: ac.run_coupled("spring", h=args.step, stop=args.stop, timers=timers))
+        runs.append((wall, timers))
+    wall, timers = min(runs, key=lambda x: x[0])
+    inside = sum(timers.values())
+    print(f"2. the same with every fmpy call timed: {wall:.3f} s wall; in fmpy calls {inside:.3f} s, master's own Python {wall - inside:.3f} s")
+    for key in sorted(timers):
+        print(f"   {key[0]:5} {key[1]:8} {timers[key]:7.3f} s  {timers[key] / n * 1e6:7.1f} us per step")
+
+    nat = []
+    for _ in range(args.repeat):
+        nt = {}
+        total, angle = native_loop(args.step, args.stop, nt)
+        nat.append((total, nt, angle))
+    total, nt, angle = min(nat, key=lambda x: x[0])
+    inside_n = sum(nt.values())
+    print(f"3. raw ctypes calls, arrays allocated once: {total:.3f} s wall; in the FMUs {inside_n:.3f} s (final angle {angle:.9f} rad)")
+    for key in sorted(nt):
+        print(f"   {key:13} {nt[key]:7.3f} s  {nt[key] / n * 1e6:7.1f} us per step")
+    print(f"split of run 2: FMUs {inside_n:.3f} s, fmpy wrappers {inside - inside_n:.3f} s, master Python {wall - inside:.3f} s")
+
+
+def _timed(f):
+    t0 = time.perf_counter()
+    f()
+    return time.perf_counter() - t0
+
+
+if __name__ == "__main__":
+    main()

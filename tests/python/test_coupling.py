@@ -1,0 +1,440 @@
+"""Attitude coupling (issue 6, SPEC §4) through fmpy: the base ports of TripleSLE.fmu and
+DoubleHoopTruss.fmu, SpacecraftBus.fmu, and the coupled system run three ways (the master
+script examples/attitude_coupling.py, an SSP file run by fmpy's simulate_ssp, an fmucontainer
+container FMU).
+
+Run after `cargo xtask fmu`: `pytest tests/python/test_coupling.py -q -s` (-s shows the tables).
+"""
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+import attitude_coupling as ac  # noqa: E402
+import cosim_files  # noqa: E402
+
+G = -9.81  # gravity (m/s², along −z) for the fixed-base identities of the triple-SLE
+
+# Free-floating bus + hoop: the communication steps of the momentum table, and the least error
+# ratio per halving accepted as first order (exactly 2 in the asymptotic range; 1.7 leaves room
+# for the higher-order terms still visible at 40 ms).
+MOMENTUM_STEPS = (0.04, 0.02, 0.01, 0.005)
+FIRST_ORDER_MIN_RATIO = 1.7
+# ... and the most: a ratio above 2.6 (order > 1.4) would mean the error is not the coupling's
+# O(h) but something else shrinking faster (e.g. only the bus's RK4 error), i.e. the table
+# would not be measuring what it says.
+FIRST_ORDER_MAX_RATIO = 2.6
+
+
+def fmu_file(ident):
+    path = ROOT / "target" / "fmu" / f"{ident}.fmu"
+    if not path.exists():
+        pytest.fail(f"{path} missing: run `cargo xtask fmu` first")
+    return path
+
+
+def vec(name, n):
+    return [f"{name}[{i}]" for i in range(1, n + 1)]
+
+
+class Single:
+    """One FMU instance alone (fixed base unless base inputs are set), stepped by hand."""
+
+    def __init__(self, ident, integers=None, reals=None):
+        path = fmu_file(ident)
+        self.md = read_model_description(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.var = {v.name: v for v in self.md.modelVariables}
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=extract(str(path)),
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=ident,
+        )
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        if integers:
+            self.fmu.setInteger([self.vr[k] for k in integers], list(integers.values()))
+        if reals:
+            self.fmu.setReal([self.vr[k] for k in reals], [float(v) for v in reals.values()])
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+    def run(self, names, h, n, inputs=None):
+        """Outputs `names` at t = 0, h, ..., n h (rows); `inputs(t)` -> {name: value} is set
+        at the start of every step."""
+        refs = [self.vr[k] for k in names]
+        rows = [self.fmu.getReal(refs)]
+        for k in range(n):
+            t = k * h
+            if inputs is not None:
+                u = inputs(t)
+                self.fmu.setReal([self.vr[x] for x in u], list(u.values()))
+            self.fmu.doStep(t, h)
+            rows.append(self.fmu.getReal(refs))
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+        return np.array(rows)
+
+
+def columns(rows, names, prefix, n):
+    return rows[:, [names.index(f"{prefix}[{i}]") for i in range(1, n + 1)]]
+
+
+def central(x, h):
+    """Central differences of rows x (n, k) sampled at step h: rows 1 .. n-2."""
+    return (x[2:] - x[:-2]) / (2 * h)
+
+
+# --- fixed-base identities (SPEC §4) -----------------------------------------------------------
+
+# The torque-driven runs for the identities: triple-SLE with gravity and a constant torque from
+# 0.3 rad at rest (1 s at 1 ms), the hoop by its spring before it latches (30 s at 50 ms).
+FIXED_BASE_CASES = {
+    "TripleSLE": dict(reals={"angle_start": 0.3, "speed_start": 0.0, "g[3]": G}, torque=2.0, h=1e-3, n=1000),
+    "DoubleHoopTruss": dict(reals=ac.SPRING, torque=0.0, h=0.05, n=600),
+}
+# Central differences err by h²/6 · (third derivative); the integrator's own error (tolerance
+# 1e-10) enters the differences as ~1e-10/h. Relative to the wrench's scale, measured residuals
+# are below 1e-6 (SLE) and 1e-5 (hoop); the bounds leave a factor of about 3.
+IDENTITY_TOL = {"TripleSLE": 3e-6, "DoubleHoopTruss": 3e-5}
+
+
+def fixed_base_run(ident, names):
+    case = FIXED_BASE_CASES[ident]
+    s = Single(ident, {"driveMode": 1}, {**case["reals"], "torque_in": case["torque"]})
+    gvec = np.array([s.var[f"g[{i}]"].start for i in (1, 2, 3)], dtype=float)
+    if "g[3]" in case["reals"]:
+        gvec[2] = case["reals"]["g[3]"]
+    return s.run(names, case["h"], case["n"]), case["h"], gvec
+
+
+@pytest.mark.parametrize("ident", ["TripleSLE", "DoubleHoopTruss"])
+def test_fixed_base_wrench_is_gravity_minus_the_rate_of_momentum(ident):
+    """base.force = mass g − dp/dt and base.torque = c × mass g − dL/dt (about B's origin), with
+    dp/dt, dL/dt by central differences of the momentum outputs."""
+    names = vec("base.force", 3) + vec("base.torque", 3) + ["mass"] + vec("com", 3) + vec("momentum", 3) + vec("angularMomentum", 3)
+    rows, h, g = fixed_base_run(ident, names)
+    force, torque = columns(rows, names, "base.force", 3), columns(rows, names, "base.torque", 3)
+    m, c = rows[:, names.index("mass")], columns(rows, names, "com", 3)
+    p, ang = columns(rows, names, "momentum", 3), columns(rows, names, "angularMomentum", 3)
+    want_f = m[1:-1, None] * g - central(p, h)
+    want_t = np.cross(c[1:-1], m[1:-1, None] * g) - central(ang, h)
+    scale_f = max(np.abs(force).max(), 1e-300)
+    scale_t = max(np.abs(torque).max(), 1e-300)
+    err_f = np.abs(force[1:-1] - want_f).max() / scale_f
+    err_t = np.abs(torque[1:-1] - want_t).max() / scale_t
+    print(f"{ident}: |base.force| up to {scale_f:.4e} N, |base.torque| up to {scale_t:.4e} N*m; "
+          f"relative residuals of the identities {err_f:.2e} (force), {err_t:.2e} (torque)")
+    assert scale_f > 1e-6 and scale_t > 1e-6  # a wrench that is there to check
+    assert err_f <= IDENTITY_TOL[ident] and err_t <= IDENTITY_TOL[ident]
+
+
+# --- mass properties against direct sums over the bodies ----------------------------------------
+
+
+def body_table(ident, s):
+    """{body: (mass, diagonal body-frame central inertia)} of every body but the base, from the
+    FMU's parameters (SPEC §1/§2 mass models; body frames: a link's or rod's z along its axis)."""
+    p = {v.name: v.start for v in s.md.modelVariables if v.causality == "parameter"}
+    bodies = sorted({v.name.split(".")[1] for v in s.md.modelVariables if v.name.startswith("body.")})
+    table = {}
+    if ident == "TripleSLE":
+        length, b, hh, ml = 2 * float(p["l"]), float(p["b"]), float(p["h"]), float(p["m_link"])
+        link = ml / 12 * np.array([length**2 + b**2, length**2 + hh**2, b**2 + hh**2])
+        for name in bodies:
+            if name == "hub0":
+                continue
+            table[name] = (float(p["m_hub"]), np.zeros(3)) if name.startswith("hub") else (ml, link)
+        return table
+    big_l, phi, lam = float(p["L"]), float(p["phi"]), float(p["lambda"])
+    nsides = sum(1 for x in bodies if x.startswith("OB"))
+    rho = (1 - math.sin(math.pi / nsides)) / (1 + math.sin(math.pi / nsides))
+    small_l = rho * big_l
+    lengths = {
+        "ISa": 2 * small_l, "ISb": 2 * small_l, "OSa": 2 * big_l, "OSb": 2 * big_l,
+        "ITC": small_l * math.sin(phi / 2), "IBC": small_l * math.sin(phi / 2),
+        "OTC": big_l * math.sin(phi / 2), "OBC": big_l * math.sin(phi / 2),
+        "CSa": small_l + big_l, "CSb": small_l + big_l,
+    }  # fmt: skip
+    for name in bodies:
+        if name == "OB0":
+            continue
+        kind = name[:3] if name[:3] in lengths else name.rstrip("0123456789")  # ISa0, IBC1_0 / IT1
+        if kind in ("IT", "IB"):
+            table[name] = (float(p["m_inner_node"]), np.zeros(3))
+        elif kind in ("OT", "OB"):
+            table[name] = (float(p["m_outer_node"]), np.zeros(3))
+        else:
+            ln = lengths[kind]
+            mass = lam * ln
+            table[name] = (mass, mass * ln * ln / 12 * np.array([1.0, 1.0, 0.0]))
+    return table
+
+
+def quat_matrix(q):
+    w, x, y, z = q
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+# Direct sums in floating point against the FMU's own accumulation: both sum ~200 terms of
+# magnitude up to the total, so 1e-12 relative is rounding with a margin.
+SUM_TOL = 1e-12
+
+
+@pytest.mark.parametrize("ident", ["TripleSLE", "DoubleHoopTruss"])
+def test_mass_properties_and_momenta_are_the_sums_over_the_bodies(ident):
+    s = Single(ident, {"driveMode": 1}, FIXED_BASE_CASES[ident]["reals"])
+    table = body_table(ident, s)
+    body_names = [f"body.{b}.{q}" for b in table for q in vec("position", 3) + vec("orientation", 4) + vec("velocity", 3) + vec("omega", 3)]
+    props = ["mass"] + vec("com", 3) + vec("inertia", 6) + vec("momentum", 3) + vec("angularMomentum", 3)
+    names = props + body_names
+    rows = s.run(names, 0.5 if ident == "DoubleHoopTruss" else 0.05, 4)
+    for row in rows[1:]:  # moving
+        val = dict(zip(names, row))
+        m_tot, first, inertia, p, ang = 0.0, np.zeros(3), np.zeros((3, 3)), np.zeros(3), np.zeros(3)
+        for b, (m, ib) in table.items():
+            x = np.array([val[f"body.{b}.position[{i}]"] for i in (1, 2, 3)])
+            v = np.array([val[f"body.{b}.velocity[{i}]"] for i in (1, 2, 3)])
+            w = np.array([val[f"body.{b}.omega[{i}]"] for i in (1, 2, 3)])
+            r = quat_matrix([val[f"body.{b}.orientation[{i}]"] for i in (1, 2, 3, 4)])
+            ic = r @ np.diag(ib) @ r.T
+            m_tot += m
+            first += m * x
+            inertia += m * (x @ x * np.eye(3) - np.outer(x, x)) + ic
+            p += m * v
+            ang += m * np.cross(x, v) + ic @ w
+        el = [inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[1, 2], inertia[2, 0]]
+        got_el = [val[f"inertia[{i}]"] for i in range(1, 7)]
+        scale_i = np.abs(el).max()
+        assert abs(val["mass"] - m_tot) <= SUM_TOL * m_tot
+        assert np.abs(np.array([val[f"com[{i}]"] for i in (1, 2, 3)]) - first / m_tot).max() <= SUM_TOL * (1 + np.abs(first / m_tot).max())
+        assert np.abs(np.array(got_el) - el).max() <= SUM_TOL * scale_i
+        assert np.abs(np.array([val[f"momentum[{i}]"] for i in (1, 2, 3)]) - p).max() <= SUM_TOL * (1e-300 + np.abs(p).max())
+        assert np.abs(np.array([val[f"angularMomentum[{i}]"] for i in (1, 2, 3)]) - ang).max() <= SUM_TOL * (1e-300 + np.abs(ang).max())
+        assert np.abs(p).max() > 0 and np.abs(ang).max() >= 0
+
+
+# Central differences of com and inertia (h²/6 · third derivative) against their rate outputs.
+RATE_TOL = {"TripleSLE": 3e-6, "DoubleHoopTruss": 3e-5}
+
+
+@pytest.mark.parametrize("ident", ["TripleSLE", "DoubleHoopTruss"])
+def test_com_and_inertia_rates_are_the_derivatives_of_com_and_inertia(ident):
+    names = ["mass"] + vec("com", 3) + vec("comRate", 3) + vec("inertia", 6) + vec("inertiaRate", 6) + vec("momentum", 3)
+    rows, h, _ = fixed_base_run(ident, names)
+    for q, dq, n in (("com", "comRate", 3), ("inertia", "inertiaRate", 6)):
+        x, dx = columns(rows, names, q, n), columns(rows, names, dq, n)
+        scale = np.abs(dx).max()
+        err = np.abs(dx[1:-1] - central(x, h)).max() / scale
+        print(f"{ident}: {dq} vs central differences of {q}: relative {err:.2e} (scale {scale:.3e})")
+        assert scale > 0 and err <= RATE_TOL[ident]
+    # comRate = momentum / mass (p = m ċ), to rounding.
+    m = rows[:, names.index("mass")][:, None]
+    assert np.allclose(columns(rows, names, "comRate", 3) * m, columns(rows, names, "momentum", 3), rtol=1e-12, atol=1e-15)
+
+
+# --- zero base inputs are the fixed base, bit for bit -------------------------------------------
+
+ZERO_BASE = {k: 0.0 for k in vec("base.omega", 3) + vec("base.alpha", 3) + vec("base.accel", 3)}
+
+
+@pytest.mark.parametrize("ident", ["TripleSLE", "DoubleHoopTruss"])
+@pytest.mark.parametrize("mode", [0, 1])
+def test_zero_base_inputs_reproduce_the_fixed_base_run_bit_for_bit(ident, mode):
+    """The same run with the base inputs never touched (start 0) and set to 0.0 before every step:
+    every Real output identical to the bit; and in motion mode both equal the committed golden
+    trajectory of the fixed-base FMU (tests/golden/<id>_default.csv, from before the ports)."""
+    md = read_model_description(str(fmu_file(ident)))
+    outs = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    h = 0.01 if ident == "TripleSLE" else 1.0
+    n = 200 if ident == "TripleSLE" else 120
+    if mode == 0:
+        with open(ROOT / "tests" / "golden" / f"{ident}_default.csv") as f:
+            f.readline()  # start values: none in the default run
+            header = f.readline().strip().split(",")
+            golden = np.array([[float(x) for x in line.split(",")] for line in f])
+        # the step from t_k = k h takes row k's inputs (the scenario at t_k; tests/golden/README.md)
+        motion = lambda t: {k: golden[int(round(t / h)), header.index(k)] for k in ("angle_in", "speed_in", "accel_in")}  # noqa: E731
+        reals = {}
+    else:
+        motion = None
+        reals = {"angle_start": 0.3, "torque_in": 2.0, "g[3]": G} if ident == "TripleSLE" else ac.SPRING
+        n = 100 if ident == "TripleSLE" else 60
+        h = 0.01 if ident == "TripleSLE" else 0.5
+
+    def with_zero(t):
+        u = dict(ZERO_BASE)
+        if motion:
+            u.update(motion(t))
+        return u
+
+    untouched = Single(ident, {"driveMode": mode}, reals).run(outs, h, n, motion)
+    zeroed = Single(ident, {"driveMode": mode}, reals).run(outs, h, n, with_zero)
+    assert untouched.tobytes() == zeroed.tobytes()
+    if mode == 0:
+        cols = [c for c in header if c in outs]
+        assert len(cols) > 100
+        worst = max(float(np.abs(untouched[:, outs.index(c)] - golden[:, header.index(c)]).max()) for c in cols)
+        print(f"{ident}: {len(cols)} outputs against the fixed-base golden: largest difference {worst:.1e}")
+        # SPEC's check values support 1e-9 (the goldens' tolerance in test_fmu.py, for another libm)
+        for c in cols:
+            want = golden[:, header.index(c)]
+            assert np.all(np.abs(untouched[:, outs.index(c)] - want) <= 1e-9 * (1 + np.abs(want))), c
+
+
+# --- the bus ------------------------------------------------------------------------------------
+
+
+def test_bus_angular_momentum_output_is_about_the_inertial_origin():
+    """bus.angularMomentum = R I_c ω + r_c × m v_c (in I, about I's origin) while a constant
+    force and torque act off the centre of mass and the bus spins."""
+    s = Single("SpacecraftBus", None, {"omega_start[1]": 0.02, "omega_start[3]": -0.01})
+    names = vec("quaternion", 4) + vec("omega", 3) + vec("position", 3) + vec("velocity", 3) + vec("momentum", 3) + vec("angularMomentum", 3)
+    par = {v.name: float(v.start) for v in s.md.modelVariables if v.causality == "parameter" and v.type == "Real"}
+    mass = par["mass"]
+    ic = ac.inertia_tensor(np.array([[par[f"inertia[{i}]"] for i in range(1, 7)]]))[0]
+    rows = s.run(names, 0.1, 100, lambda t: {"force[1]": 5.0, "force[2]": -2.0, "torque[3]": 1.5})
+    for row in rows[1:]:
+        val = dict(zip(names, row))
+        r = quat_matrix([val[f"quaternion[{i}]"] for i in (1, 2, 3, 4)])
+        w = np.array([val[f"omega[{i}]"] for i in (1, 2, 3)])
+        x = np.array([val[f"position[{i}]"] for i in (1, 2, 3)])
+        v = np.array([val[f"velocity[{i}]"] for i in (1, 2, 3)])
+        want = r @ ic @ w + mass * np.cross(x, v)
+        got = np.array([val[f"angularMomentum[{i}]"] for i in (1, 2, 3)])
+        assert np.abs(got - want).max() <= 1e-12 * np.abs(want).max()
+        assert np.allclose([val[f"momentum[{i}]"] for i in (1, 2, 3)], mass * v, rtol=1e-13, atol=0)
+    assert np.abs(rows[-1, names.index("position[1]")]) > 1e-3  # it moved
+
+
+# --- free-floating bus + hoop: momentum ---------------------------------------------------------
+
+
+def test_free_floating_total_angular_momentum_stays_zero_at_first_order():
+    """Bus + hoop (motion-driven by the cycloidal profile, rest to rest in 120 s; g = 0; no
+    external load; at rest at t = 0): total angular and linear momentum stay 0 up to the explicit
+    coupling's O(h), i.e. the worst |H_total| halves with the communication step."""
+    rows = []
+    for h in MOMENTUM_STEPS:
+        res = ac.run_coupled("cycloidal", h=h, stop=120.0)
+        p_tot, h_tot = ac.total_momentum(res)
+        h_mech = np.linalg.norm(ac.col(res, "hoop", "angularMomentum", 3), axis=1).max()
+        rows.append((h, np.linalg.norm(h_tot, axis=1).max(), np.linalg.norm(p_tot, axis=1).max(), h_mech, math.degrees(ac.attitude_angle(res)[-1])))
+    print("\nfree-floating bus + hoop (cycloidal), Gauss-Seidel, 120 s:")
+    print(f"{'h (ms)':>7} {'max|H_total| (N m s)':>21} {'ratio':>6} {'order':>6} {'max|P_total| (N s)':>19} {'ratio':>6} {'max|h_mech|':>12} {'attitude (deg)':>15}")
+    for k, (h, eh, ep, hm, att) in enumerate(rows):
+        if k:
+            r_h, r_p = rows[k - 1][1] / eh, rows[k - 1][2] / ep
+            print(f"{h * 1e3:7.0f} {eh:21.3e} {r_h:6.2f} {math.log2(r_h):6.2f} {ep:19.3e} {r_p:6.2f} {hm:12.4e} {att:15.6f}")
+        else:
+            print(f"{h * 1e3:7.0f} {eh:21.3e} {'':>6} {'':>6} {ep:19.3e} {'':>6} {hm:12.4e} {att:15.6f}")
+    for k in range(1, len(rows)):
+        ratio = rows[k - 1][1] / rows[k][1]
+        assert FIRST_ORDER_MIN_RATIO <= ratio <= FIRST_ORDER_MAX_RATIO, (rows[k - 1][0], rows[k][0], ratio)
+    # the error is small against the momentum that is being exchanged
+    assert rows[-1][1] <= 1e-2 * rows[-1][3]
+
+
+# --- the same system as SSP and as a container ---------------------------------------------------
+
+SSP_STOP = 20.0  # the spring deployment's first 20 s (before the latch), 2000 steps at 10 ms
+SSP_STEP = 0.01
+
+
+def ssp_outputs_to_master(r, res, names):
+    """simulate_ssp's row labelled t holds the outputs at t + h: align with the master's rows."""
+    return {n: (r[n], res[n][1 : len(r) + 1]) for n in names}
+
+
+@pytest.fixture(scope="module")
+def spring_jacobi_zero():
+    return ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="jacobi", first_inputs="zero")
+
+
+@pytest.fixture(scope="module")
+def spring_gauss_seidel():
+    return ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="gauss-seidel")
+
+
+COMPARED = ["hoop.angle"] + [f"bus.quaternion[{i}]" for i in (2, 3, 4)] + [f"bus.omega[{i}]" for i in (1, 2, 3)] + [f"hoop.base.torque[{i}]" for i in (1, 2, 3)]
+
+
+def test_ssp_run_by_simulate_ssp_matches_the_master_script(tmp_path, spring_jacobi_zero, spring_gauss_seidel):
+    from fmpy.ssp.simulation import simulate_ssp
+
+    system = ac.coupled_system(hoop_fmu=fmu_file("DoubleHoopTruss"), bus_fmu=fmu_file("SpacecraftBus"))
+    ssp = cosim_files.write_ssp(tmp_path / "attitude_coupling.ssp", system, SSP_STOP, SSP_STEP)
+    r = simulate_ssp(str(ssp), stop_time=SSP_STOP, step_size=SSP_STEP, parameter_set=cosim_files.ssp_parameter_set(ssp))
+    n = int(round(SSP_STOP / SSP_STEP))
+    assert len(r) in (n, n + 1)  # fmpy's time sum may give one more step
+    r = r[:n]
+    res = spring_jacobi_zero
+    print("\nsimulate_ssp vs master (Jacobi, zero first inputs) and vs master (Gauss-Seidel), 20 s at 10 ms:")
+    for name in COMPARED:
+        got = r[name.split(".", 1)[0] + "." + name.split(".", 1)[1]]
+        want = res[name][1 : n + 1]
+        gs = spring_gauss_seidel[name][1 : n + 1]
+        scale = np.abs(want).max()
+        d_j, d_gs = np.abs(got - want).max(), np.abs(got - gs).max()
+        print(f"  {name:22} scale {scale:10.3e}  |ssp - jacobi| {d_j:9.2e}  |ssp - gauss-seidel| {d_gs:9.2e}")
+        # Same scheme, same inputs: only fmpy's time sum (t += h) differs from the master's k h,
+        # which moves the torque-driven hoop's communication points by ~1e-14 s.
+        assert d_j <= 1e-9 * scale, name
+    assert np.abs(r["hoop.angle"][-1] - res["hoop.angle"][n]) <= 1e-9
+
+
+@pytest.mark.parametrize("sequential", [False, True])
+def test_container_fmu_matches_the_master_script(tmp_path, sequential, spring_gauss_seidel):
+    import shutil
+
+    for ident in ("DoubleHoopTruss", "SpacecraftBus"):
+        shutil.copy(fmu_file(ident), tmp_path / f"{ident}.fmu")
+    system = ac.coupled_system(hoop_fmu=tmp_path / "DoubleHoopTruss.fmu", bus_fmu=tmp_path / "SpacecraftBus.fmu")
+    container = cosim_files.build_container(system, tmp_path / "coupled.fmu", SSP_STEP, sequential)
+    outs = [n.replace("hoop.base", "hoop.base") for n in COMPARED]
+    r = simulate_fmu(str(container), stop_time=SSP_STOP, step_size=SSP_STEP, output_interval=SSP_STEP, output=outs)
+    n = int(round(SSP_STOP / SSP_STEP))
+    if sequential:
+        master = spring_gauss_seidel
+        label = "sequential (Gauss-Seidel, hoop then bus)"
+    else:
+        master = ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="jacobi")
+        label = "parallel (Jacobi)"
+    print(f"\ncontainer {label} vs master, 20 s at 10 ms:")
+    assert len(r) >= n + 1
+    for name in COMPARED:
+        got, want = r[name][: n + 1], master[name][: n + 1]
+        scale = np.abs(want).max()
+        d = np.abs(got - want).max()
+        print(f"  {name:22} scale {scale:10.3e}  |container - master| {d:9.2e}")
+        assert d <= 1e-9 * scale, name
+
+
+# --- the example ----------------------------------------------------------------------------------
+
+
+def test_example_attitude_coupling_runs_and_writes_its_plots(tmp_path):
+    script = ROOT / "examples" / "attitude_coupling.py"
+    for drive in ("spring", "cycloidal"):
+        r = subprocess.run([sys.executable, str(script), "--drive", drive, "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stdout + r.stderr
+        print(r.stdout)
+        assert "peak interface torque" in r.stdout and "max |H_total|" in r.stdout
+        for ext in ("csv", "png"):
+            assert (tmp_path / f"attitude_coupling_{drive}.{ext}").stat().st_size > 1000
+    assert (tmp_path / "attitude_coupling.ssp").exists()
