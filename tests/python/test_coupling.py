@@ -322,6 +322,41 @@ def test_bus_angular_momentum_output_is_about_the_inertial_origin():
     assert np.abs(rows[-1, names.index("position[1]")]) > 1e-3  # it moved
 
 
+# --- the total-momentum formula of TEAM.md (used by the example and the tests below) -------------
+
+
+def test_total_momentum_formula_is_the_direct_sum_over_moving_bodies_on_a_moving_base():
+    """ac.total_momentum against Σ m x × v + R_i I_i w_i summed in I, for random rigid bodies
+    (mass, spin inertia, relative motion) on a translating, rotating base."""
+    rng = np.random.default_rng(6)
+    q = rng.normal(size=4)
+    q /= np.linalg.norm(q)
+    rot = quat_matrix(q)
+    w, r_o, v_o = rng.normal(size=3), rng.normal(size=3), rng.normal(size=3)
+    m = rng.uniform(1, 2, size=5)
+    rho, rho_dot, w_rel = rng.normal(size=(5, 3)), rng.normal(size=(5, 3)), rng.normal(size=(5, 3))
+    spin = [(lambda a: a @ a.T)(rng.normal(size=(3, 3))) for _ in m]  # central inertias in B
+    mass, com = m.sum(), (m[:, None] * rho).sum(0) / m.sum()
+    i_o = sum(mi * (r @ r * np.eye(3) - np.outer(r, r)) + ic for mi, r, ic in zip(m, rho, spin))
+    p = (m[:, None] * rho_dot).sum(0)
+    h = sum(mi * np.cross(r, rd) + ic @ wr for mi, r, rd, ic, wr in zip(m, rho, rho_dot, spin, w_rel))
+    x = r_o + rho @ rot.T
+    v = v_o + (np.cross(w, rho) + rho_dot) @ rot.T
+    p_direct = (m[:, None] * v).sum(0)
+    h_direct = sum(mi * np.cross(xi, vi) + rot @ ic @ (w + wr) for mi, xi, vi, ic, wr in zip(m, x, v, spin, w_rel))
+    res = {"hoop.mass": np.array([mass])}
+    for name, value in [("bus.quaternion", q), ("bus.omega", w), ("bus.attach.position", r_o), ("bus.attach.velocity", v_o),
+                        ("hoop.com", com), ("hoop.momentum", p), ("hoop.angularMomentum", h),
+                        ("hoop.inertia", [i_o[0, 0], i_o[1, 1], i_o[2, 2], i_o[0, 1], i_o[1, 2], i_o[2, 0]]),
+                        ("bus.momentum", np.zeros(3)), ("bus.angularMomentum", np.zeros(3))]:  # fmt: skip
+        for i, x_i in enumerate(value, start=1):
+            res[f"{name}[{i}]"] = np.array([x_i])
+    p_tot, h_tot = ac.total_momentum(res)
+    # 1e-13: rounding of sums of O(10) terms of magnitude O(10)
+    assert np.abs(p_tot[0] - p_direct).max() <= 1e-13 * np.abs(p_direct).max() * 10
+    assert np.abs(h_tot[0] - h_direct).max() <= 1e-13 * np.abs(h_direct).max() * 10
+
+
 # --- free-floating bus + hoop: momentum ---------------------------------------------------------
 
 
