@@ -95,6 +95,15 @@ BUS_OUT = (
 )
 
 
+SCHEMES = ("interface-jacobian", "gauss-seidel", "jacobi")
+
+
+def ac_inertia(el):
+    """3×3 tensor from the elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx."""
+    xx, yy, zz, xy, yz, zx = el
+    return np.array([[xx, xy, zx], [xy, yy, yz], [zx, yz, zz]])
+
+
 def cycloidal(t):
     """SPEC §2's default profile: angle, rate, acceleration (rad, rad/s, rad/s²) at t."""
     if t >= T_PROFILE:
@@ -114,6 +123,7 @@ class Slave:
     def __init__(self, fmu_path, name, integers=None, reals=None, timers=None):
         md = read_model_description(str(fmu_path))
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.start = {v.name: v.start for v in md.modelVariables}
         self.unzipdir = extract(str(fmu_path))
         self.fmu = FMU2Slave(
             guid=md.guid, unzipDirectory=self.unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name
@@ -158,11 +168,58 @@ class Slave:
         self.fmu.freeInstance()
 
 
+def skew(v):
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+class InterfaceJacobian:
+    """The linear part of the coupling through the base accelerations, solved at each
+    communication point (the "added-mass" correction of an explicit co-simulation).
+
+    The hoop's wrench depends on the base's accelerations x = (accel, alpha) at once (its inertia
+    rides on the base), and the bus's accelerations on the wrench at once: an algebraic loop. An
+    explicit scheme that passes x and W = (force, torque) with a step's delay iterates it with the
+    gain ~ (the mechanism's inertia about B's origin) / (the bus's), and diverges when that is
+    above 1: the deployed hoop about its rim node OB_0 (~60 kg at ~3.5 m) against the default bus
+    (800/900/600 kg·m²) gets there at theta ~ 70° (the x and z channels grow by ~1.2 per step).
+
+    Here, at t_k, with the hoop's wrench W_k (computed with the base accelerations x_h it was
+    given) and the bus's accelerations x_k (under the wrench W_b it was given), both linearized:
+        W = W_k + A (x − x_h),  A = −(spatial inertia of the hoop, rigid, about B's origin),
+        x = x_k + B (W − W_b),  B = the bus's response at the attachment point,
+    solve for the consistent (x, W) and give x to the hoop, W to the bus (both step from t_k).
+    A is exact for the motion-driven hoop (its relative motion does not respond to x); for the
+    torque-driven one its free drive makes the true response slightly softer (rank one), which
+    leaves a small residual gain. Ignored in both A and B: terms in omega (state, not input)."""
+
+    def __init__(self, bus_mass, bus_inertia, attach):
+        i_inv = np.linalg.inv(bus_inertia)
+        r = skew(attach)
+        # bus: alpha = I⁻¹ (tau + attach × F);  a_O = F / m − attach × alpha ... = F/m − [r] alpha
+        b = np.zeros((6, 6))
+        b[3:, 3:] = i_inv
+        b[3:, :3] = i_inv @ r
+        b[:3, :3] = np.eye(3) / bus_mass - r @ b[3:, :3]
+        b[:3, 3:] = -r @ b[3:, 3:]
+        self.b = b
+
+    def solve(self, mass, com, inertia, w_k, x_h, x_k, w_b):
+        c = skew(com)
+        a = np.empty((6, 6))
+        a[:3, :3] = -mass * np.eye(3)  # F = −m (a_O + alpha × c)
+        a[:3, 3:] = mass * c
+        a[3:, :3] = -mass * c  # tau = −(m c × a_O + I_O alpha)
+        a[3:, 3:] = -inertia
+        rhs = x_k + self.b @ (w_k - a @ x_h - w_b)
+        x = np.linalg.solve(np.eye(6) - self.b @ a, rhs)
+        return x, w_k + a @ (x - x_h)
+
+
 def run_coupled(
     drive="spring",
     h=0.01,
     stop=120.0,
-    scheme="gauss-seidel",
+    scheme="interface-jacobian",
     first_inputs="initial",
     hoop_params=None,
     bus_params=None,
@@ -174,17 +231,27 @@ def run_coupled(
     included): time, every HOOP_OUT and BUS_OUT name (hoop outputs as `hoop.<name>`, bus outputs
     as `bus.<name>`).
 
-    first_inputs = "zero" feeds 0.0 to every coupling input at the first step instead of the
-    other FMU's initial outputs (what fmpy's SSP runner does). `timers`, if a dict, accumulates the
+    first_inputs: "initial" (default): the bus is initialized at zero load and the first step
+    passes each FMU's outputs at t = 0; "zero": 0.0 on every coupling input at the first step (what
+    fmpy's SSP runner does); "initialized": the bus is initialized with the hoop's wrench at t = 0
+    as its load, so its alpha, accel at t = 0 already respond to it (what fmucontainer does: it
+    initializes the FMUs in order and passes the links during initialization). `timers`, if a dict, accumulates the
     wall time of every FMI call by (instance, call)."""
     if drive not in ("spring", "cycloidal"):
         raise ValueError(f"drive must be spring or cycloidal, not {drive!r}")
-    if scheme not in ("gauss-seidel", "jacobi"):
-        raise ValueError(f"scheme must be gauss-seidel or jacobi, not {scheme!r}")
+    if scheme not in SCHEMES:
+        raise ValueError(f"scheme must be one of {SCHEMES}, not {scheme!r}")
     params = dict(SPRING) if drive == "spring" else {}
     params.update(hoop_params or {})
+    if first_inputs not in ("initial", "zero", "initialized"):
+        raise ValueError(f"first_inputs must be initial, zero or initialized, not {first_inputs!r}")
     hoop = Slave(hoop_fmu, "hoop", {"driveMode": 1 if drive == "spring" else 0}, params, timers)
-    bus = Slave(bus_fmu, "bus", None, bus_params or {}, timers)
+    if drive == "cycloidal":
+        hoop.set(hoop.refs(["angle_in", "speed_in", "accel_in"]), list(cycloidal(0.0)))
+    bus_start = dict(bus_params or {})
+    if first_inputs == "initialized":  # fmucontainer's initialization: the hoop's W(0) reaches the bus
+        bus_start.update(zip(BUS_IN, hoop.get(hoop.refs(WRENCH))))
+    bus = Slave(bus_fmu, "bus", None, bus_start, timers)
     hoop_out, bus_out = hoop.refs(HOOP_OUT), bus.refs(BUS_OUT)
     base_in, bus_in = hoop.refs(BASE_IN), bus.refs(BUS_IN)
     motion_in = hoop.refs(["angle_in", "speed_in", "accel_in"])
@@ -193,18 +260,33 @@ def run_coupled(
     n = int(round(stop / h))
     y_hoop = np.empty((n + 1, len(HOOP_OUT)))
     y_bus = np.empty((n + 1, len(BUS_OUT)))
-    if drive == "cycloidal":
-        hoop.set(motion_in, list(cycloidal(0.0)))
     y_hoop[0] = hoop.get(hoop_out)
     y_bus[0] = bus.get(bus_out)
     wrench = [0.0] * nw if first_inputs == "zero" else list(y_hoop[0, :nw])
     motion = [0.0] * nm if first_inputs == "zero" else list(y_bus[0, :nm])
+    if scheme == "interface-jacobian":
+        bp = {k: float(v) for k, v in bus.start.items() if k in ("mass", "attach[1]", "attach[2]", "attach[3]") or k.startswith("inertia[")}
+        bp.update(bus_params or {})
+        ij = InterfaceJacobian(
+            bp["mass"], ac_inertia([bp[f"inertia[{i}]"] for i in range(1, 7)]), np.array([bp[f"attach[{i}]"] for i in (1, 2, 3)])
+        )
+        i_mass, i_com, i_inertia = HOOP_OUT.index("mass"), HOOP_OUT.index("com[1]"), HOOP_OUT.index("inertia[1]")
+        x_h = np.zeros(6)  # the base accelerations (accel, alpha) the hoop's outputs were computed with
+        w_b = np.array(y_hoop[0, :nw]) if first_inputs == "initialized" else np.zeros(6)  # the bus's load
     for k in range(n):
         t = k * h
+        if scheme == "interface-jacobian":
+            yh, yb = y_hoop[k], y_bus[k]
+            x, w = ij.solve(
+                yh[i_mass], yh[i_com : i_com + 3], ac_inertia(yh[i_inertia : i_inertia + 6]), yh[:nw], x_h, np.concatenate((yb[6:9], yb[3:6])), w_b
+            )
+            motion = [*yb[0:3], *x[3:], *x[:3]]  # omega (bus state), alpha, accel
+            wrench = list(w)
+            x_h, w_b = x, w
         hoop.set(base_in, motion)
         if drive == "cycloidal":
             hoop.set(motion_in, list(cycloidal(t)))
-        if scheme == "jacobi":
+        if scheme != "gauss-seidel":
             bus.set(bus_in, wrench)
         hoop.step(t, h)
         y_hoop[k + 1] = hoop.get(hoop_out)
@@ -378,7 +460,7 @@ def summary(res, drive):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--drive", choices=["spring", "cycloidal"], default="spring")
-    parser.add_argument("--scheme", choices=["gauss-seidel", "jacobi"], default="gauss-seidel")
+    parser.add_argument("--scheme", choices=SCHEMES, default="interface-jacobian")
     parser.add_argument("--step", type=float, default=0.01, help="communication step (s), default 0.01")
     parser.add_argument("--stop", type=float, default=120.0, help="stop time (s), default 120")
     parser.add_argument("--out", default=str(ROOT / "out" / "coupling"))

@@ -156,7 +156,7 @@ def body_table(ident, s):
             table[name] = (float(p["m_hub"]), np.zeros(3)) if name.startswith("hub") else (ml, link)
         return table
     big_l, phi, lam = float(p["L"]), float(p["phi"]), float(p["lambda"])
-    nsides = sum(1 for x in bodies if x.startswith("OB"))
+    nsides = sum(1 for x in bodies if x.startswith("OT") and x[2:].isdigit())  # one top outer node per vertex
     rho = (1 - math.sin(math.pi / nsides)) / (1 + math.sin(math.pi / nsides))
     small_l = rho * big_l
     lengths = {
@@ -288,7 +288,7 @@ def test_zero_base_inputs_reproduce_the_fixed_base_run_bit_for_bit(ident, mode):
     assert untouched.tobytes() == zeroed.tobytes()
     if mode == 0:
         cols = [c for c in header if c in outs]
-        assert len(cols) > 100
+        assert len(cols) >= 30  # the hoop's golden holds the drive outputs and some bodies
         worst = max(float(np.abs(untouched[:, outs.index(c)] - golden[:, header.index(c)]).max()) for c in cols)
         print(f"{ident}: {len(cols)} outputs against the fixed-base golden: largest difference {worst:.1e}")
         # SPEC's check values support 1e-9 (the goldens' tolerance in test_fmu.py, for another libm)
@@ -387,77 +387,93 @@ def test_free_floating_total_angular_momentum_stays_zero_at_first_order():
 
 # --- the same system as SSP and as a container ---------------------------------------------------
 
-SSP_STOP = 20.0  # the spring deployment's first 20 s (before the latch), 2000 steps at 10 ms
+# The torque-driven (spring) system's first 20 s (2000 steps at 10 ms, theta 10° -> 25°): plain
+# Jacobi and Gauss-Seidel coupling are stable there (the added-mass gain is below 1 until theta
+# ~ 70°, see ac.InterfaceJacobian), and fmpy's SSP runner and fmucontainer can only do those.
+SSP_STOP = 20.0
 SSP_STEP = 0.01
+# Compared: the hoop's angle, the bus's attitude and rate, the interface torque (each group of
+# components against the group's largest magnitude).
+COMPARED = {
+    "hoop.angle": ["hoop.angle"],
+    "bus.quaternion": vec("bus.quaternion", 4),
+    "bus.omega": vec("bus.omega", 3),
+    "hoop.base.torque": vec("hoop.base.torque", 3),
+}
+# The same scheme and inputs in another host: only the rounding of fmpy's time sum (t += h, where
+# the master takes k h) differs, which moves the torque-driven hoop's communication points by
+# ~1e-14 s; the interface torque, a sum of terms ~100 times larger than itself at the start,
+# shows that as ~1e-12 of its scale. 1e-11 leaves a margin of 10.
+SAME_SCHEME_TOL = 1e-11
 
 
-def ssp_outputs_to_master(r, res, names):
-    """simulate_ssp's row labelled t holds the outputs at t + h: align with the master's rows."""
-    return {n: (r[n], res[n][1 : len(r) + 1]) for n in names}
+def compare_groups(label, got_of, runs):
+    """Print, per group, the largest difference of `got_of(name)` (rows aligned with the
+    master's rows 1..n) to each master run in `runs` ({label: result}); returns the relative
+    differences {run label: worst over groups}."""
+    worst = dict.fromkeys(runs, 0.0)
+    print(f"\n{label}, {SSP_STOP:g} s at {SSP_STEP * 1e3:g} ms:  largest |difference| / scale")
+    for group, names in COMPARED.items():
+        cells = []
+        for run_label, res in runs.items():
+            n = len(got_of(names[0]))
+            scale = max(np.abs(res[x][1 : n + 1]).max() for x in names)
+            d = max(np.abs(got_of(x) - res[x][1 : n + 1]).max() for x in names) / scale
+            worst[run_label] = max(worst[run_label], d)
+            cells.append(f"vs {run_label} {d:9.2e}")
+        print(f"  {group:18} " + "   ".join(cells))
+    return worst
 
 
 @pytest.fixture(scope="module")
-def spring_jacobi_zero():
-    return ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="jacobi", first_inputs="zero")
+def spring_runs():
+    """The master's spring runs over the first 20 s in the variants the hosts below reproduce."""
+    return {
+        "jacobi, zero first inputs": ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="jacobi", first_inputs="zero"),
+        "jacobi, initialized": ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="jacobi", first_inputs="initialized"),
+        "gauss-seidel, initialized": ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="gauss-seidel", first_inputs="initialized"),
+        "gauss-seidel": ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="gauss-seidel"),
+        "interface-jacobian": ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP),
+    }
 
 
-@pytest.fixture(scope="module")
-def spring_gauss_seidel():
-    return ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="gauss-seidel")
-
-
-COMPARED = ["hoop.angle"] + [f"bus.quaternion[{i}]" for i in (2, 3, 4)] + [f"bus.omega[{i}]" for i in (1, 2, 3)] + [f"hoop.base.torque[{i}]" for i in (1, 2, 3)]
-
-
-def test_ssp_run_by_simulate_ssp_matches_the_master_script(tmp_path, spring_jacobi_zero, spring_gauss_seidel):
+def test_ssp_run_by_simulate_ssp_matches_the_master_script(tmp_path, spring_runs):
+    """fmpy's simulate_ssp steps all FMUs from the previous step's outputs (Jacobi) and starts
+    every connected input at 0.0: the master's Jacobi run with zero first inputs, to rounding.
+    Against the master's Gauss-Seidel run it differs at O(h) (printed)."""
     from fmpy.ssp.simulation import simulate_ssp
 
     system = ac.coupled_system(hoop_fmu=fmu_file("DoubleHoopTruss"), bus_fmu=fmu_file("SpacecraftBus"))
     ssp = cosim_files.write_ssp(tmp_path / "attitude_coupling.ssp", system, SSP_STOP, SSP_STEP)
     r = simulate_ssp(str(ssp), stop_time=SSP_STOP, step_size=SSP_STEP, parameter_set=cosim_files.ssp_parameter_set(ssp))
     n = int(round(SSP_STOP / SSP_STEP))
-    assert len(r) in (n, n + 1)  # fmpy's time sum may give one more step
-    r = r[:n]
-    res = spring_jacobi_zero
-    print("\nsimulate_ssp vs master (Jacobi, zero first inputs) and vs master (Gauss-Seidel), 20 s at 10 ms:")
-    for name in COMPARED:
-        got = r[name.split(".", 1)[0] + "." + name.split(".", 1)[1]]
-        want = res[name][1 : n + 1]
-        gs = spring_gauss_seidel[name][1 : n + 1]
-        scale = np.abs(want).max()
-        d_j, d_gs = np.abs(got - want).max(), np.abs(got - gs).max()
-        print(f"  {name:22} scale {scale:10.3e}  |ssp - jacobi| {d_j:9.2e}  |ssp - gauss-seidel| {d_gs:9.2e}")
-        # Same scheme, same inputs: only fmpy's time sum (t += h) differs from the master's k h,
-        # which moves the torque-driven hoop's communication points by ~1e-14 s.
-        assert d_j <= 1e-9 * scale, name
-    assert np.abs(r["hoop.angle"][-1] - res["hoop.angle"][n]) <= 1e-9
+    assert len(r) in (n, n + 1)  # fmpy's time sum may take one more step
+    r = r[:n]  # row k is labelled t_k but holds the outputs at t_(k+1) = the master's row k + 1
+    worst = compare_groups("simulate_ssp", lambda x: r[x], spring_runs)
+    assert worst["jacobi, zero first inputs"] <= SAME_SCHEME_TOL
+    assert worst["gauss-seidel"] > 1e3 * SAME_SCHEME_TOL  # the comparison tells schemes apart
 
 
 @pytest.mark.parametrize("sequential", [False, True])
-def test_container_fmu_matches_the_master_script(tmp_path, sequential, spring_gauss_seidel):
+def test_container_fmu_matches_the_master_script(tmp_path, sequential, spring_runs):
+    """fmucontainer's container of the same system, run by fmpy's simulate_fmu: its default mode
+    is Jacobi, `sequential` Gauss-Seidel in the configuration's order (hoop, bus); it initializes
+    the FMUs in that order with the links passed, so the bus starts loaded with the hoop's W(0)."""
     import shutil
 
     for ident in ("DoubleHoopTruss", "SpacecraftBus"):
         shutil.copy(fmu_file(ident), tmp_path / f"{ident}.fmu")
     system = ac.coupled_system(hoop_fmu=tmp_path / "DoubleHoopTruss.fmu", bus_fmu=tmp_path / "SpacecraftBus.fmu")
     container = cosim_files.build_container(system, tmp_path / "coupled.fmu", SSP_STEP, sequential)
-    outs = [n.replace("hoop.base", "hoop.base") for n in COMPARED]
+    outs = sorted({x for names in COMPARED.values() for x in names})
     r = simulate_fmu(str(container), stop_time=SSP_STOP, step_size=SSP_STEP, output_interval=SSP_STEP, output=outs)
     n = int(round(SSP_STOP / SSP_STEP))
-    if sequential:
-        master = spring_gauss_seidel
-        label = "sequential (Gauss-Seidel, hoop then bus)"
-    else:
-        master = ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="jacobi")
-        label = "parallel (Jacobi)"
-    print(f"\ncontainer {label} vs master, 20 s at 10 ms:")
     assert len(r) >= n + 1
-    for name in COMPARED:
-        got, want = r[name][: n + 1], master[name][: n + 1]
-        scale = np.abs(want).max()
-        d = np.abs(got - want).max()
-        print(f"  {name:22} scale {scale:10.3e}  |container - master| {d:9.2e}")
-        assert d <= 1e-9 * scale, name
+    worst = compare_groups(f"container ({'sequential' if sequential else 'default, parallel'} mode)", lambda x: r[x][1 : n + 1], spring_runs)
+    same = "gauss-seidel, initialized" if sequential else "jacobi, initialized"
+    other = "jacobi, initialized" if sequential else "gauss-seidel, initialized"
+    assert worst[same] <= SAME_SCHEME_TOL
+    assert worst[other] > 1e3 * SAME_SCHEME_TOL
 
 
 # --- the example ----------------------------------------------------------------------------------
