@@ -13,10 +13,17 @@ Drive of the hoop (`--drive`):
 - `cycloidal`: motion-driven (driveMode = 0) by SPEC §2's default profile, 10° -> 118° in 120 s,
   rest to rest; the master sets angle_in, speed_in, accel_in at the start of every step.
 
-The master steps both FMUs with FMU2Slave at a fixed communication step (`--step`, 10 ms):
-Gauss-Seidel by default (the hoop steps first from the bus's outputs at t, the bus then steps
-with the hoop's wrench at t + h held), or Jacobi (`--scheme jacobi`: both step from the other's
-outputs at t, as fmpy's SSP runner and fmucontainer's default mode do).
+The master steps both FMUs with FMU2Slave at a fixed communication step (`--step`, 10 ms), by
+one of three schemes (`--scheme`):
+- `interface-jacobian` (default): at each communication point it solves the linear part of the
+  coupling through the base accelerations (the hoop's rigid inertia riding on the bus: an
+  algebraic loop) for consistent inputs, then steps both FMUs from t (see InterfaceJacobian);
+- `gauss-seidel`: the hoop steps first from the bus's outputs at t, the bus then steps with the
+  hoop's wrench at t + h held (fmucontainer's sequential mode);
+- `jacobi`: both step from the other's outputs at t (fmpy's SSP runner, fmucontainer's default).
+The last two diverge at the default bus once the hoop is past theta ~ 70° (its inertia about the
+rim node OB_0 then exceeds the bus's: the explicit loop's gain is above 1); they are here to be
+compared with the SSP file and the container over the early deployment.
 
 Total angular momentum about the inertial origin, in I (TEAM.md; derived in `total_momentum`):
 R = the bus attitude (B -> I), r_O, v_O = attach.position/velocity, omega in B, and the hoop's
@@ -26,10 +33,12 @@ m, c, I_O, p, h (mass, com, inertia, momentum, angularMomentum, all in B, about 
     H_mech = R (h + I_O omega + m c x (R^T v_O)) + r_O x P_mech
     H_total = bus.angularMomentum + H_mech,   P_total = bus.momentum + P_mech
 
-Both stay 0 for the free-floating system up to the co-simulation's O(h) error, except at the
-latch: the hoop stops within one step and the impulse of that stop is not in the instantaneous
-base wrench the bus receives, so H_total jumps there by that step's unbalanced impulse (the
-summary prints the largest |H_total| before and after the latch separately).
+Both stay 0 for the free-floating system up to the co-simulation's O(h) error (halving with h:
+tests/python/test_coupling.py prints the table). The spring deployment's last half second, where
+the hoop's chord rates grow like 1/sqrt(phi − theta) and the wrench changes within a step, adds an
+O(h) error that is far larger (about 0.8 N·m·s at 10 ms, 0.4 at 5 ms), and the latch's impulse is
+not in the instantaneous base wrench the bus receives; so after the latch H_total is not 0 and
+the bus keeps a small rate. The summary prints |H_total| before, at and after the latch.
 
 Writes into `--out` (default out/coupling/): attitude_coupling_<drive>.csv, .png (bus attitude,
 rate, interface torque, momentum), and the same system as attitude_coupling.ssp (run by
@@ -433,6 +442,10 @@ def plot(path, res, title):
     plt.close(fig)
 
 
+# The hoop is latched once its angle is phi (the largest angle reached) to this much (rad).
+LATCH_ANGLE_TOL = 1e-12
+
+
 def summary(res, drive):
     _, h_tot = total_momentum(res)
     hn = np.linalg.norm(h_tot, axis=1)
@@ -444,14 +457,17 @@ def summary(res, drive):
         f"{drive}: peak interface torque |base.torque| {tau.max():.4e} N*m at t = {res['time'][tau.argmax()]:.2f} s",
     ]
     if drive == "spring":
-        dth = math.radians(1e-6)
-        phi = res["hoop.angle"].max()
-        latched = np.nonzero(res["hoop.angle"] >= phi - dth)[0]
-        k = latched[0] if len(latched) else len(hn)
-        lines.append(
-            f"{drive}: max |H_total| {hn[:k].max():.3e} N*m*s before the latch (t < {res['time'][min(k, len(hn) - 1)]:.2f} s), "
-            f"{hn[k:].max() if k < len(hn) else float('nan'):.3e} N*m*s after it"
-        )
+        t = res["time"]
+        latched = np.nonzero(res["hoop.angle"] >= res["hoop.angle"].max() - LATCH_ANGLE_TOL)[0]
+        k = latched[0] if len(latched) and res["hoop.angle"].max() > THETA1 else len(t)
+        if k < len(t):
+            early = t < t[k] - 1.0
+            lines.append(
+                f"{drive}: latched at t = {t[k]:.2f} s; max |H_total| {hn[early].max():.3e} N*m*s until 1 s before, "
+                f"{hn[k - 1]:.3e} just before the latch (the final approach), {hn[-1]:.3e} after it"
+            )
+        else:
+            lines.append(f"{drive}: max |H_total| {hn.max():.3e} N*m*s (not latched)")
     else:
         lines.append(f"{drive}: max |H_total| {hn.max():.3e} N*m*s")
     return lines

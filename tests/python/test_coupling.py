@@ -360,17 +360,21 @@ def test_total_momentum_formula_is_the_direct_sum_over_moving_bodies_on_a_moving
 # --- free-floating bus + hoop: momentum ---------------------------------------------------------
 
 
-def test_free_floating_total_angular_momentum_stays_zero_at_first_order():
-    """Bus + hoop (motion-driven by the cycloidal profile, rest to rest in 120 s; g = 0; no
-    external load; at rest at t = 0): total angular and linear momentum stay 0 up to the explicit
-    coupling's O(h), i.e. the worst |H_total| halves with the communication step."""
+@pytest.mark.parametrize("drive, stop", [("cycloidal", 120.0), ("spring", 40.0)])
+def test_free_floating_total_angular_momentum_stays_zero_at_first_order(drive, stop):
+    """Bus + hoop (motion-driven by the cycloidal profile, rest to rest in 120 s; or torque-driven
+    by its spring, the first 40 s, theta 10° -> 64°, before the fast final approach and the latch
+    at 54 s); g = 0; no external load; at rest at t = 0: total angular and linear momentum stay 0
+    up to the explicit coupling's O(h), i.e. the worst |H_total| halves with the communication
+    step. The master's default scheme (interface-Jacobian; plain Gauss-Seidel diverges past
+    theta ~ 70°)."""
     rows = []
     for h in MOMENTUM_STEPS:
-        res = ac.run_coupled("cycloidal", h=h, stop=120.0)
+        res = ac.run_coupled(drive, h=h, stop=stop)
         p_tot, h_tot = ac.total_momentum(res)
         h_mech = np.linalg.norm(ac.col(res, "hoop", "angularMomentum", 3), axis=1).max()
         rows.append((h, np.linalg.norm(h_tot, axis=1).max(), np.linalg.norm(p_tot, axis=1).max(), h_mech, math.degrees(ac.attitude_angle(res)[-1])))
-    print("\nfree-floating bus + hoop (cycloidal), Gauss-Seidel, 120 s:")
+    print(f"\nfree-floating bus + hoop ({drive}), interface-Jacobian scheme, {stop:g} s:")
     print(f"{'h (ms)':>7} {'max|H_total| (N m s)':>21} {'ratio':>6} {'order':>6} {'max|P_total| (N s)':>19} {'ratio':>6} {'max|h_mech|':>12} {'attitude (deg)':>15}")
     for k, (h, eh, ep, hm, att) in enumerate(rows):
         if k:
@@ -402,8 +406,8 @@ COMPARED = {
 }
 # The same scheme and inputs in another host: only the rounding of fmpy's time sum (t += h, where
 # the master takes k h) differs, which moves the torque-driven hoop's communication points by
-# ~1e-14 s; the interface torque, a sum of terms ~100 times larger than itself at the start,
-# shows that as ~1e-12 of its scale. 1e-11 leaves a margin of 10.
+# ~1e-14 s; measured: up to 2e-14 of the scale for angle, attitude and rate, 8.8e-13 for the
+# interface torque (simulate_ssp). 1e-11 leaves a margin of 10 over the largest.
 SAME_SCHEME_TOL = 1e-11
 
 
