@@ -1,15 +1,16 @@
 """Benchmark of the coupled bus + hoop deployment through fmpy (issue 6: 120 s at 10 ms steps in
 under 5 s of wall time; see BENCHMARKS.md, section "Attitude coupling").
 
-Three runs of the same co-simulation (examples/attitude_coupling.py, spring drive, Gauss-Seidel):
+Three runs of the same co-simulation (examples/attitude_coupling.py, spring drive, its default
+interface-Jacobian scheme):
 
 1. `run_coupled` as the example runs it, untimed: the wall time of the whole run.
 2. the same with time.perf_counter around every fmpy call (FMU2Slave.doStep/getReal/setReal):
    the time spent in those calls per (instance, call), the rest being the master's own Python.
-3. a loop with the same calls made on fmpy's ctypes function pointers directly (fmi2DoStep,
-   fmi2GetReal, fmi2SetReal with value-reference and value arrays allocated once), timed the same
+3. the same loop with the FMI calls made on the ctypes functions fmpy loaded (fmi2DoStep,
+   fmi2GetReal, fmi2SetReal; value-reference and value arrays allocated once), timed the same
    way: what the FMUs themselves take (plus one ctypes call each); the difference to (2) is
-   fmpy's wrapper (argument conversion, status checks, list building).
+   fmpy's wrapper (array conversion, status check, list building).
 
 usage: .venv/bin/python tests/python/bench_coupling.py [--stop 120] [--step 0.01] [--repeat 3]
 """
@@ -26,7 +27,11 @@ import attitude_coupling as ac  # noqa: E402
 
 
 def native_loop(h, stop, timers):
-    """Gauss-Seidel spring loop of run_coupled, on fmpy's raw ctypes entry points."""
+    """run_coupled's default loop (spring, interface-Jacobian scheme), with the FMI calls made on
+    the ctypes functions fmpy loaded (FMU2Slave._functions: no Python wrapper, no status check
+    beyond ours) and arrays allocated once."""
+    import numpy as np
+
     hoop = ac.Slave(ac.HOOP_FMU, "hoop", {"driveMode": 1}, ac.SPRING)
     bus = ac.Slave(ac.BUS_FMU, "bus")
 
@@ -34,48 +39,52 @@ def native_loop(h, stop, timers):
         refs = slave.refs(names)
         return (ctypes.c_uint * len(refs))(*refs), len(refs), (ctypes.c_double * len(refs))()
 
-    h_out = arrays(hoop, ac.HOOP_OUT)
-    b_out = arrays(bus, ac.BUS_OUT)
-    h_in = arrays(hoop, ac.BASE_IN)
-    b_in = arrays(bus, ac.BUS_IN)
-    nw, nm = len(ac.WRENCH), len(ac.BUS_MOTION)
+    h_out, b_out = arrays(hoop, ac.HOOP_OUT), arrays(bus, ac.BUS_OUT)
+    h_in, b_in = arrays(hoop, ac.BASE_IN), arrays(bus, ac.BUS_IN)
     hc, bc = hoop.fmu.component, bus.fmu.component
-    get_h, get_b = hoop.fmu.fmi2GetReal, bus.fmu.fmi2GetReal
-    set_h, set_b = hoop.fmu.fmi2SetReal, bus.fmu.fmi2SetReal
-    step_h, step_b = hoop.fmu.fmi2DoStep, bus.fmu.fmi2DoStep
+    get_h, get_b = hoop.fmu._functions["fmi2GetReal"], bus.fmu._functions["fmi2GetReal"]
+    set_h, set_b = hoop.fmu._functions["fmi2SetReal"], bus.fmu._functions["fmi2SetReal"]
+    step_h, step_b = hoop.fmu._functions["fmi2DoStep"], bus.fmu._functions["fmi2DoStep"]
+    bp = {k: float(v) for k, v in bus.start.items() if v is not None}
+    ij = ac.InterfaceJacobian(bp["mass"], ac.ac_inertia([bp[f"inertia[{i}]"] for i in range(1, 7)]), np.array([bp[f"attach[{i}]"] for i in (1, 2, 3)]))
+    i_mass, i_com, i_inertia = ac.HOOP_OUT.index("mass"), ac.HOOP_OUT.index("com[1]"), ac.HOOP_OUT.index("inertia[1]")
+    x_h, w_b = np.zeros(6), np.zeros(6)
     pc = time.perf_counter
     acc = dict.fromkeys(["hoop setReal", "hoop doStep", "hoop getReal", "bus setReal", "bus doStep", "bus getReal"], 0.0)
+    get_h(hc, h_out[0], h_out[1], h_out[2])
     get_b(bc, b_out[0], b_out[1], b_out[2])
     n = int(round(stop / h))
     t_start = pc()
     for k in range(n):
         t = k * h
-        for j in range(nm):
-            h_in[2][j] = b_out[2][j]
+        yh, yb = list(h_out[2]), list(b_out[2])
+        x, w = ij.solve(yh[i_mass], yh[i_com : i_com + 3], ac.ac_inertia(yh[i_inertia : i_inertia + 6]), np.array(yh[:6]), x_h, np.array(yb[6:9] + yb[3:6]), w_b)
+        x_h, w_b = x, w
+        for j, v in enumerate([*yb[0:3], *x[3:], *x[:3]]):
+            h_in[2][j] = v
+        for j in range(6):
+            b_in[2][j] = w[j]
         t0 = pc()
-        set_h(hc, h_in[0], h_in[1], h_in[2])
+        ok = set_h(hc, h_in[0], h_in[1], h_in[2]) == 0
         t1 = pc()
-        if step_h(hc, t, h, 1) != 0:
-            raise RuntimeError("hoop doStep failed")
+        ok &= set_b(bc, b_in[0], b_in[1], b_in[2]) == 0
         t2 = pc()
-        get_h(hc, h_out[0], h_out[1], h_out[2])
+        ok &= step_h(hc, t, h, 1) == 0
         t3 = pc()
-        for j in range(nw):
-            b_in[2][j] = h_out[2][j]
+        ok &= get_h(hc, h_out[0], h_out[1], h_out[2]) == 0
         t4 = pc()
-        set_b(bc, b_in[0], b_in[1], b_in[2])
+        ok &= step_b(bc, t, h, 1) == 0
         t5 = pc()
-        if step_b(bc, t, h, 1) != 0:
-            raise RuntimeError("bus doStep failed")
+        ok &= get_b(bc, b_out[0], b_out[1], b_out[2]) == 0
         t6 = pc()
-        get_b(bc, b_out[0], b_out[1], b_out[2])
-        t7 = pc()
+        if not ok:
+            raise RuntimeError(f"an FMI call failed at t = {t}")
         acc["hoop setReal"] += t1 - t0
-        acc["hoop doStep"] += t2 - t1
-        acc["hoop getReal"] += t3 - t2
-        acc["bus setReal"] += t5 - t4
-        acc["bus doStep"] += t6 - t5
-        acc["bus getReal"] += t7 - t6
+        acc["bus setReal"] += t2 - t1
+        acc["hoop doStep"] += t3 - t2
+        acc["hoop getReal"] += t4 - t3
+        acc["bus doStep"] += t5 - t4
+        acc["bus getReal"] += t6 - t5
     total = pc() - t_start
     angle = h_out[2][ac.HOOP_OUT.index("angle")]
     hoop.close()
@@ -91,7 +100,7 @@ def main():
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
     n = int(round(args.stop / args.step))
-    print(f"coupled bus + hoop (spring, Gauss-Seidel), {args.stop:g} s at {args.step * 1e3:g} ms = {n} steps; best of {args.repeat}")
+    print(f"coupled bus + hoop (spring, interface-Jacobian), {args.stop:g} s at {args.step * 1e3:g} ms = {n} steps; best of {args.repeat}")
     print(f"hoop: set {len(ac.BASE_IN)} + doStep + get {len(ac.HOOP_OUT)} Reals per step; bus: set {len(ac.BUS_IN)} + doStep + get {len(ac.BUS_OUT)}")
 
     best = min(_timed(lambda: ac.run_coupled("spring", h=args.step, stop=args.stop)) for _ in range(args.repeat))
