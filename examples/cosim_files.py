@@ -12,16 +12,23 @@ tests/python/test_coupling.py):
   binding written here back in that form.
 - An input connector without a connection is silently wired to the previous input's source (a
   stale loop variable in `fmpy.ssp.ssd.get_connections`), or raises NameError if it is the first:
-  every input declared here must be connected, and `write_ssp` refuses a system where one is not.
-  Inputs not declared as connectors keep the FMU's start value.
+  so `write_ssp` declares an input connector only for a connected input (each input connected
+  at most once: `System.check`); the FMU's other inputs are not connectors and keep their start
+  values (the torque-driven hoop's angle_in, speed_in, accel_in, torque_in here).
 - Every connector starts at 0.0 and connections are applied after each step (Jacobi: all FMUs step
   from the previous step's outputs), so the first step sees 0.0 on every connected input, not the
   source's start or initial value. A motion-driven mechanism (angle_in > 0 required) cannot be
   run that way; the torque-driven one (which ignores angle_in) and zero-at-rest coupling ports can.
-- The result row labelled t holds the outputs at t + h (after the step from t).
+- The result row labelled t holds the outputs at t + h (after the step from t), and the time is
+  summed (t += h), so it drifts from k h by rounding.
 
 fmucontainer 2.0 reads an SSP's connections but not its parameter bindings, so the container is
-built from a JSON description (with `start` values) instead.
+built from a JSON description (with `start` values) instead. Its default mode is Jacobi (bit for
+bit the master's Jacobi loop), `sequential` is Gauss-Seidel in the order of the `fmu` list; it
+initializes the FMUs in that order and passes the links during initialization (so a later FMU
+starts with the earlier ones' initial outputs as inputs); it exposes every linked output as a
+local variable named `<instance>.<variable>` (the FMU name's stem), so such an output must not
+be exposed again under that name.
 """
 
 import json
@@ -176,7 +183,7 @@ def container_json(system, container_name, step_size, sequential, mt=False, fmu_
         "auto_input": False,
         "auto_output": False,
         "fmu": [f"{inst}.fmu" for inst in order],
-        "path": {f"{inst}.fmu": str(Path(system.components[inst]).relative_to(fmu_dir)) for inst in order},
+        "path": {f"{inst}.fmu": str(Path(system.components[inst]).resolve().relative_to(Path(fmu_dir).resolve())) for inst in order},
         "link": [[f"{s}.fmu", o, f"{d}.fmu", i] for (s, o), (d, i) in system.connections],
         "output": [],
         "start": [[f"{inst}.fmu", var, str(value)] for (inst, var), value in system.parameters.items()],
@@ -200,7 +207,7 @@ def build_container(system, out_fmu, step_size, sequential, mt=False, fmucontain
 
     if fmucontainer is None:  # the console script installed next to this interpreter (.venv/bin)
         fmucontainer = str(Path(sys.executable).parent / "fmucontainer")
-    out_fmu = Path(out_fmu)
+    out_fmu = Path(out_fmu).resolve()
     fmu_dir = out_fmu.parent
     for f in system.components.values():
         if Path(f).resolve().parent != fmu_dir.resolve():
