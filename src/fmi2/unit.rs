@@ -208,7 +208,7 @@ impl Unit for Instance {
 #[derive(Clone, Debug)]
 pub enum Served {
     /// A mechanism.
-    Mechanism(Mechanism),
+    Mechanism(Box<Mechanism>),
     /// The spacecraft bus.
     Bus,
 }
@@ -217,7 +217,7 @@ impl Served {
     /// Its variable table.
     pub fn table(self) -> Table {
         match self {
-            Served::Mechanism(m) => Table::Mechanism(Box::new(VariableTable::new(m))),
+            Served::Mechanism(m) => Table::Mechanism(Box::new(VariableTable::new(*m))),
             Served::Bus => Table::Bus(BusTable::new()),
         }
     }
