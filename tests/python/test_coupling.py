@@ -102,10 +102,11 @@ FIXED_BASE_CASES = {
     "TripleSLE": dict(reals={"angle_start": 0.3, "speed_start": 0.0, "g[3]": G}, torque=2.0, h=1e-3, n=1000),
     "DoubleHoopTruss": dict(reals=ac.SPRING, torque=0.0, h=0.05, n=600),
 }
-# Central differences err by h²/6 · (third derivative); the integrator's own error (tolerance
-# 1e-10) enters the differences as ~1e-10/h. Relative to the wrench's scale, measured residuals
-# are below 1e-6 (SLE) and 1e-5 (hoop); the bounds leave a factor of about 3.
-IDENTITY_TOL = {"TripleSLE": 3e-6, "DoubleHoopTruss": 3e-5}
+# Central differences err by h²/6 · (third derivative): for the triple-SLE (h = 1 ms, rates
+# ~3 rad/s, so a third derivative ~10 times the first) about 2e-6 of the scale; for the hoop
+# (h = 50 ms, a slow deployment) less. Measured: 1.5e-6 (force) and 1.8e-6 (torque) for the
+# triple-SLE, 2.6e-7 and 8.6e-7 for the hoop; the bounds leave a factor of about 3.
+IDENTITY_TOL = {"TripleSLE": 5e-6, "DoubleHoopTruss": 3e-6}
 
 
 def fixed_base_run(ident, names):
@@ -226,11 +227,13 @@ def test_mass_properties_and_momenta_are_the_sums_over_the_bodies(ident):
         assert np.abs(np.array(got_el) - el).max() <= SUM_TOL * scale_i
         assert np.abs(np.array([val[f"momentum[{i}]"] for i in (1, 2, 3)]) - p).max() <= SUM_TOL * (1e-300 + np.abs(p).max())
         assert np.abs(np.array([val[f"angularMomentum[{i}]"] for i in (1, 2, 3)]) - ang).max() <= SUM_TOL * (1e-300 + np.abs(ang).max())
-        assert np.abs(p).max() > 0 and np.abs(ang).max() >= 0
+        assert np.abs(p).max() > 0 and np.abs(ang).max() > 0  # moving: the sums are not of zeros
 
 
-# Central differences of com and inertia (h²/6 · third derivative) against their rate outputs.
-RATE_TOL = {"TripleSLE": 3e-6, "DoubleHoopTruss": 3e-5}
+# Central differences of com and inertia (h²/6 · third derivative, as above) against their rate
+# outputs. Measured: 1.6e-6 (comRate) and 1.2e-6 (inertiaRate) for the triple-SLE, 1.8e-7 and
+# 1.4e-6 for the hoop; the bounds leave a factor of about 3.
+RATE_TOL = {"TripleSLE": 5e-6, "DoubleHoopTruss": 5e-6}
 
 
 @pytest.mark.parametrize("ident", ["TripleSLE", "DoubleHoopTruss"])
