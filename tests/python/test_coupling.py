@@ -392,6 +392,26 @@ def test_free_floating_total_angular_momentum_stays_zero_at_first_order(drive, s
     assert rows[-1][1] <= 1e-2 * rows[-1][3]
 
 
+def test_plain_explicit_coupling_diverges_past_the_added_mass_limit_and_the_default_scheme_does_not():
+    """README's warning: with the default bus, plain Gauss-Seidel coupling of the spring
+    deployment diverges once the hoop is past theta ~ 70° (the out-of-plane channels, started by
+    rounding, grow by ~1.2 per step and end in a non-finite input); the interface-Jacobian scheme
+    keeps them at rounding level over the same time."""
+    from fmpy.fmi1 import FMICallException
+
+    try:
+        res = ac.run_coupled("spring", h=0.01, stop=44.0, scheme="gauss-seidel")
+        worst = float(np.nanmax(np.abs(ac.col(res, "bus", "alpha", 3))))
+    except FMICallException:  # a NaN reached an input: diverged
+        worst = math.inf
+    ok = ac.run_coupled("spring", h=0.01, stop=44.0)
+    alpha = ac.col(ok, "bus", "alpha", 3)
+    print(f"\nspring, 44 s at 10 ms: Gauss-Seidel max |bus alpha| {worst:.3e}; interface-Jacobian "
+          f"{np.abs(alpha).max():.3e} rad/s² (out of plane: {np.abs(alpha[:, [0, 2]]).max():.1e})")
+    assert worst > 1.0  # rad/s²: diverged (the deployment's own is ~1e-4)
+    assert np.abs(alpha).max() < 1e-3 and np.abs(alpha[:, [0, 2]]).max() < 1e-9
+
+
 # --- the same system as SSP and as a container ---------------------------------------------------
 
 # The torque-driven (spring) system's first 20 s (2000 steps at 10 ms, theta 10° -> 25°): plain
