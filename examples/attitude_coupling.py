@@ -1,7 +1,16 @@
 """Attitude coupling: the double-hoop truss (DoubleHoopTruss.fmu) deploying on a free-floating
 spacecraft bus (SpacecraftBus.fmu), co-simulated by an explicit fmpy master loop (SPEC §4 ports).
 
-Wiring (all in the base frame B, which is the bus body frame at its attachment point):
+Two wirings (all in the base frame B, which is the bus body frame at its attachment point):
+
+- "effector" (TEAM.md; the default): the bus integrates the hoop's rigid inertia with its own
+  and takes the rest of the hoop's wrench, the bias wrench at zero base acceleration:
+
+    hoop base.biasForce[1..3], base.biasTorque[1..3] -> bus force[1..3], torque[1..3]
+    hoop mass, com[1..3], inertia[1..6]              -> bus load.mass, load.com[1..3], load.inertia[1..6]
+    bus omega[1..3], alpha[1..3], accel[1..3]        -> hoop base.omega[1..3], base.alpha[1..3], base.accel[1..3]
+
+- "full" (SPEC §4's plain wiring): the whole wrench, the bus alone:
 
     hoop base.force[1..3], base.torque[1..3]  ->  bus force[1..3], torque[1..3]
     bus omega[1..3], alpha[1..3], accel[1..3] ->  hoop base.omega[1..3], base.alpha[1..3], base.accel[1..3]
@@ -14,16 +23,22 @@ Drive of the hoop (`--drive`):
   rest to rest; the master sets angle_in, speed_in, accel_in at the start of every step.
 
 The master steps both FMUs with FMU2Slave at a fixed communication step (`--step`, 10 ms), by
-one of three schemes (`--scheme`):
-- `interface-jacobian` (default): at each communication point it solves the linear part of the
-  coupling through the base accelerations (the hoop's rigid inertia riding on the bus: an
-  algebraic loop) for consistent inputs, then steps both FMUs from t (see InterfaceJacobian);
-- `gauss-seidel`: the hoop steps first from the bus's outputs at t, the bus then steps with the
-  hoop's wrench at t + h held (fmucontainer's sequential mode);
-- `jacobi`: both step from the other's outputs at t (fmpy's SSP runner, fmucontainer's default).
-The last two diverge at the default bus once the hoop is past theta ~ 70° (its inertia about the
-rim node OB_0 then exceeds the bus's: the explicit loop's gain is above 1); they are here to be
-compared with the SSP file and the container over the early deployment.
+one of five schemes (`--scheme`):
+- `effector-jacobi` (default): effector wiring, both FMUs step from the other's outputs at t
+  (what fmpy's SSP runner and fmucontainer's default mode do);
+- `effector-gauss-seidel`: effector wiring, the hoop steps first from the bus's outputs at t, the
+  bus then with the hoop's outputs at t + h held (fmucontainer's sequential mode);
+- `interface-jacobian`: full wiring; at each communication point the master solves the linear
+  part of the coupling through the base accelerations (the hoop's rigid inertia riding on the
+  bus: an algebraic loop) for consistent inputs, then steps both FMUs from t (InterfaceJacobian);
+- `jacobi`, `gauss-seidel`: full wiring, plain explicit coupling as above. They diverge at the
+  default bus once the hoop is past theta ~ 70° (its inertia about the rim node OB_0 then
+  exceeds the bus's: the loop's gain is above 1), and on a light bus at once; they are here to
+  show that.
+With the effector wiring the rigid part of that loop is inside the bus's equations (solved at
+every RK4 stage), so what the master passes with a step's delay is only the bias wrench, which
+does not depend on the base's accelerations for the motion-driven hoop and only through the
+drive's free coordinate for the torque-driven one: plain Jacobi and Gauss-Seidel are stable.
 
 Total angular momentum about the inertial origin, in I (TEAM.md; derived in `total_momentum`):
 R = the bus attitude (B -> I), r_O, v_O = attach.position/velocity, omega in B, and the hoop's
@@ -87,11 +102,15 @@ def vec(name, n):
 
 # SPEC §4 / TEAM.md port names.
 WRENCH = vec("base.force", 3) + vec("base.torque", 3)
+# the wrench at zero base acceleration, and the rigid mass properties (the effector wiring)
+BIAS = vec("base.biasForce", 3) + vec("base.biasTorque", 3)
+RIGID = ["mass"] + vec("com", 3) + vec("inertia", 6)
 BASE_IN = vec("base.omega", 3) + vec("base.alpha", 3) + vec("base.accel", 3)
 BUS_IN = vec("force", 3) + vec("torque", 3)
+LOAD_IN = ["load.mass"] + vec("load.com", 3) + vec("load.inertia", 6)
 BUS_MOTION = vec("omega", 3) + vec("alpha", 3) + vec("accel", 3)
-MASS_PROPS = ["mass"] + vec("com", 3) + vec("inertia", 6) + vec("momentum", 3) + vec("angularMomentum", 3)
-HOOP_OUT = WRENCH + MASS_PROPS + ["angle", "speed", "torque", "aperture.diameter", "aperture.height"]
+MASS_PROPS = RIGID + vec("momentum", 3) + vec("angularMomentum", 3)
+HOOP_OUT = WRENCH + BIAS + MASS_PROPS + ["angle", "speed", "torque", "aperture.diameter", "aperture.height"]
 BUS_OUT = (
     BUS_MOTION
     + vec("quaternion", 4)
@@ -104,7 +123,25 @@ BUS_OUT = (
 )
 
 
-SCHEMES = ("interface-jacobian", "gauss-seidel", "jacobi")
+# scheme -> (wiring, order): "effector" passes the hoop's bias wrench and rigid mass properties
+# to the bus (which integrates that inertia with its own), "full" the whole wrench; "jacobi": both
+# FMUs step from the other's outputs at t, "gauss-seidel": the hoop first, the bus then with the
+# hoop's outputs at t + h; "interface-jacobian": full wrench, the loop solved by the master.
+SCHEMES = {
+    "effector-jacobi": ("effector", "jacobi"),
+    "effector-gauss-seidel": ("effector", "gauss-seidel"),
+    "interface-jacobian": ("full", "interface-jacobian"),
+    "gauss-seidel": ("full", "gauss-seidel"),
+    "jacobi": ("full", "jacobi"),
+}
+DEFAULT_SCHEME = "effector-jacobi"
+
+
+def wiring_ports(wiring):
+    """(hoop outputs, bus inputs) connected by a wiring, in matching order."""
+    if wiring == "effector":
+        return BIAS + RIGID, BUS_IN + LOAD_IN
+    return WRENCH, BUS_IN
 
 
 def ac_inertia(el):
@@ -228,7 +265,7 @@ def run_coupled(
     drive="spring",
     h=0.01,
     stop=120.0,
-    scheme="interface-jacobian",
+    scheme=DEFAULT_SCHEME,
     first_inputs="initial",
     hoop_params=None,
     bus_params=None,
@@ -240,40 +277,44 @@ def run_coupled(
     included): time, every HOOP_OUT and BUS_OUT name (hoop outputs as `hoop.<name>`, bus outputs
     as `bus.<name>`).
 
-    first_inputs: "initial" (default): the bus is initialized at zero load and the first step
-    passes each FMU's outputs at t = 0; "zero": 0.0 on every coupling input at the first step (what
-    fmpy's SSP runner does); "initialized": the bus is initialized with the hoop's wrench at t = 0
-    as its load, so its alpha, accel at t = 0 already respond to it (what fmucontainer does: it
-    initializes the FMUs in order and passes the links during initialization). `timers`, if a dict, accumulates the
-    wall time of every FMI call by (instance, call)."""
+    scheme: one of SCHEMES (module docs). first_inputs: "initial" (default): the bus is
+    initialized with its inputs at their start values (no load) and the first step passes each
+    FMU's outputs at t = 0; "zero": 0.0 on every coupling input at the first step (what fmpy's SSP
+    runner does); "initialized": the bus is initialized with the hoop's outputs at t = 0 on its
+    connected inputs, so its alpha, accel at t = 0 already respond to them (what fmucontainer
+    does: it initializes the FMUs in order and passes the links during initialization).
+    `timers`, if a dict, accumulates the wall time of every FMI call by (instance, call)."""
     if drive not in ("spring", "cycloidal"):
         raise ValueError(f"drive must be spring or cycloidal, not {drive!r}")
     if scheme not in SCHEMES:
-        raise ValueError(f"scheme must be one of {SCHEMES}, not {scheme!r}")
-    params = dict(SPRING) if drive == "spring" else {}
-    params.update(hoop_params or {})
+        raise ValueError(f"scheme must be one of {tuple(SCHEMES)}, not {scheme!r}")
     if first_inputs not in ("initial", "zero", "initialized"):
         raise ValueError(f"first_inputs must be initial, zero or initialized, not {first_inputs!r}")
+    wiring, order = SCHEMES[scheme]
+    src_names, dst_names = wiring_ports(wiring)
+    params = dict(SPRING) if drive == "spring" else {}
+    params.update(hoop_params or {})
     hoop = Slave(hoop_fmu, "hoop", {"driveMode": 1 if drive == "spring" else 0}, params, timers)
     if drive == "cycloidal":
         hoop.set(hoop.refs(["angle_in", "speed_in", "accel_in"]), list(cycloidal(0.0)))
     bus_start = dict(bus_params or {})
-    if first_inputs == "initialized":  # fmucontainer's initialization: the hoop's W(0) reaches the bus
-        bus_start.update(zip(BUS_IN, hoop.get(hoop.refs(WRENCH))))
+    if first_inputs == "initialized":  # fmucontainer's initialization: the hoop's outputs reach the bus
+        bus_start.update(zip(dst_names, hoop.get(hoop.refs(src_names))))
     bus = Slave(bus_fmu, "bus", None, bus_start, timers)
     hoop_out, bus_out = hoop.refs(HOOP_OUT), bus.refs(BUS_OUT)
-    base_in, bus_in = hoop.refs(BASE_IN), bus.refs(BUS_IN)
+    base_in, bus_in = hoop.refs(BASE_IN), bus.refs(dst_names)
     motion_in = hoop.refs(["angle_in", "speed_in", "accel_in"])
-    nw, nm = len(WRENCH), len(BUS_MOTION)  # WRENCH and BUS_MOTION lead HOOP_OUT and BUS_OUT
+    src = [HOOP_OUT.index(x) for x in src_names]  # the hoop's outputs the bus takes
+    nm = len(BUS_MOTION)  # BUS_MOTION leads BUS_OUT
 
     n = int(round(stop / h))
     y_hoop = np.empty((n + 1, len(HOOP_OUT)))
     y_bus = np.empty((n + 1, len(BUS_OUT)))
     y_hoop[0] = hoop.get(hoop_out)
     y_bus[0] = bus.get(bus_out)
-    wrench = [0.0] * nw if first_inputs == "zero" else list(y_hoop[0, :nw])
+    load = [0.0] * len(src) if first_inputs == "zero" else list(y_hoop[0, src])
     motion = [0.0] * nm if first_inputs == "zero" else list(y_bus[0, :nm])
-    if scheme == "interface-jacobian":
+    if order == "interface-jacobian":
         bp = {k: float(v) for k, v in bus.start.items() if k in ("mass", "attach[1]", "attach[2]", "attach[3]") or k.startswith("inertia[")}
         bp.update(bus_params or {})
         ij = InterfaceJacobian(
@@ -281,27 +322,27 @@ def run_coupled(
         )
         i_mass, i_com, i_inertia = HOOP_OUT.index("mass"), HOOP_OUT.index("com[1]"), HOOP_OUT.index("inertia[1]")
         x_h = np.zeros(6)  # the base accelerations (accel, alpha) the hoop's outputs were computed with
-        w_b = np.array(y_hoop[0, :nw]) if first_inputs == "initialized" else np.zeros(6)  # the bus's load
+        w_b = np.array(y_hoop[0, src]) if first_inputs == "initialized" else np.zeros(6)  # the bus's load
     for k in range(n):
         t = k * h
-        if scheme == "interface-jacobian":
+        if order == "interface-jacobian":
             yh, yb = y_hoop[k], y_bus[k]
             x, w = ij.solve(
-                yh[i_mass], yh[i_com : i_com + 3], ac_inertia(yh[i_inertia : i_inertia + 6]), yh[:nw], x_h, np.concatenate((yb[6:9], yb[3:6])), w_b
+                yh[i_mass], yh[i_com : i_com + 3], ac_inertia(yh[i_inertia : i_inertia + 6]), yh[src], x_h, np.concatenate((yb[6:9], yb[3:6])), w_b
             )
             motion = [*yb[0:3], *x[3:], *x[:3]]  # omega (bus state), alpha, accel
-            wrench = list(w)
+            load = list(w)
             x_h, w_b = x, w
         hoop.set(base_in, motion)
         if drive == "cycloidal":
             hoop.set(motion_in, list(cycloidal(t)))
-        if scheme != "gauss-seidel":
-            bus.set(bus_in, wrench)
+        if order != "gauss-seidel":
+            bus.set(bus_in, load)
         hoop.step(t, h)
         y_hoop[k + 1] = hoop.get(hoop_out)
-        wrench = list(y_hoop[k + 1, :nw])
-        if scheme == "gauss-seidel":
-            bus.set(bus_in, wrench)
+        load = list(y_hoop[k + 1, src])
+        if order == "gauss-seidel":
+            bus.set(bus_in, load)
         bus.step(t, h)
         y_bus[k + 1] = bus.get(bus_out)
         motion = list(y_bus[k + 1, :nm])
@@ -368,18 +409,22 @@ def attitude_angle(res):
     return 2 * np.arctan2(np.linalg.norm(q[:, 1:], axis=1), np.abs(q[:, 0]))
 
 
-def coupled_system(drive="spring", hoop_fmu=HOOP_FMU, bus_fmu=BUS_FMU, hoop_params=None):
-    """The same system for an SSP file / an fmucontainer: every coupling input connected; the
-    torque-driven hoop only (see cosim_files: fmpy's SSP runner feeds 0.0 to every connected
-    input at the first step, and a motion-driven hoop refuses angle_in = 0)."""
+def coupled_system(drive="spring", hoop_fmu=HOOP_FMU, bus_fmu=BUS_FMU, hoop_params=None, wiring="effector"):
+    """The same system for an SSP file / an fmucontainer: every coupling input connected, by the
+    `wiring` of a scheme ("effector" or "full"); the torque-driven hoop only (see cosim_files:
+    fmpy's SSP runner feeds 0.0 to every connected input at the first step, and a motion-driven
+    hoop refuses angle_in = 0)."""
     if drive != "spring":
         raise ValueError("the SSP / container system is the torque-driven (spring) one")
+    if wiring not in ("effector", "full"):
+        raise ValueError(f"wiring must be effector or full, not {wiring!r}")
     params = {("hoop", "driveMode"): 1}
     for k, v in {**SPRING, **(hoop_params or {})}.items():
         params[("hoop", k)] = float(v)
-    conns = [(("hoop", a), ("bus", b)) for a, b in zip(WRENCH, BUS_IN)]
+    src, dst = wiring_ports(wiring)
+    conns = [(("hoop", a), ("bus", b)) for a, b in zip(src, dst)]
     conns += [(("bus", a), ("hoop", b)) for a, b in zip(BUS_MOTION, BASE_IN)]
-    outs = [("hoop", n) for n in HOOP_OUT if n not in WRENCH] + [("bus", n) for n in BUS_OUT if n not in BUS_MOTION]
+    outs = [("hoop", n) for n in HOOP_OUT if n not in src] + [("bus", n) for n in BUS_OUT if n not in BUS_MOTION]
     return System(
         name="attitude_coupling",
         components={"hoop": str(hoop_fmu), "bus": str(bus_fmu)},
@@ -476,7 +521,7 @@ def summary(res, drive):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--drive", choices=["spring", "cycloidal"], default="spring")
-    parser.add_argument("--scheme", choices=SCHEMES, default="interface-jacobian")
+    parser.add_argument("--scheme", choices=list(SCHEMES), default=DEFAULT_SCHEME)
     parser.add_argument("--step", type=float, default=0.01, help="communication step (s), default 0.01")
     parser.add_argument("--stop", type=float, default=120.0, help="stop time (s), default 120")
     parser.add_argument("--out", default=str(ROOT / "out" / "coupling"))

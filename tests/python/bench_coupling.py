@@ -26,12 +26,14 @@ sys.path.insert(0, str(ROOT / "examples"))
 import attitude_coupling as ac  # noqa: E402
 
 
-def native_loop(h, stop, timers):
-    """run_coupled's default loop (spring, interface-Jacobian scheme), with the FMI calls made on
-    the ctypes functions fmpy loaded (FMU2Slave._functions: no Python wrapper, no status check
-    beyond ours) and arrays allocated once."""
+def native_loop(h, stop, timers, scheme=ac.DEFAULT_SCHEME):
+    """run_coupled's loop (spring, `scheme`), with the FMI calls made on the ctypes functions fmpy
+    loaded (FMU2Slave._functions: no Python wrapper, no status check beyond ours) and arrays
+    allocated once."""
     import numpy as np
 
+    wiring, order = ac.SCHEMES[scheme]
+    src_names, dst_names = ac.wiring_ports(wiring)
     hoop = ac.Slave(ac.HOOP_FMU, "hoop", {"driveMode": 1}, ac.SPRING)
     bus = ac.Slave(ac.BUS_FMU, "bus")
 
@@ -40,51 +42,70 @@ def native_loop(h, stop, timers):
         return (ctypes.c_uint * len(refs))(*refs), len(refs), (ctypes.c_double * len(refs))()
 
     h_out, b_out = arrays(hoop, ac.HOOP_OUT), arrays(bus, ac.BUS_OUT)
-    h_in, b_in = arrays(hoop, ac.BASE_IN), arrays(bus, ac.BUS_IN)
+    h_in, b_in = arrays(hoop, ac.BASE_IN), arrays(bus, dst_names)
     hc, bc = hoop.fmu.component, bus.fmu.component
     get_h, get_b = hoop.fmu._functions["fmi2GetReal"], bus.fmu._functions["fmi2GetReal"]
     set_h, set_b = hoop.fmu._functions["fmi2SetReal"], bus.fmu._functions["fmi2SetReal"]
     step_h, step_b = hoop.fmu._functions["fmi2DoStep"], bus.fmu._functions["fmi2DoStep"]
-    bp = {k: float(v) for k, v in bus.start.items() if v is not None}
-    ij = ac.InterfaceJacobian(bp["mass"], ac.ac_inertia([bp[f"inertia[{i}]"] for i in range(1, 7)]), np.array([bp[f"attach[{i}]"] for i in (1, 2, 3)]))
-    i_mass, i_com, i_inertia = ac.HOOP_OUT.index("mass"), ac.HOOP_OUT.index("com[1]"), ac.HOOP_OUT.index("inertia[1]")
-    x_h, w_b = np.zeros(6), np.zeros(6)
+    src = [ac.HOOP_OUT.index(x) for x in src_names]
+    nm, nl = len(ac.BUS_MOTION), len(src)
+    if order == "interface-jacobian":
+        bp = {k: float(v) for k, v in bus.start.items() if v is not None}
+        ij = ac.InterfaceJacobian(bp["mass"], ac.ac_inertia([bp[f"inertia[{i}]"] for i in range(1, 7)]), np.array([bp[f"attach[{i}]"] for i in (1, 2, 3)]))
+        i_mass, i_com, i_inertia = ac.HOOP_OUT.index("mass"), ac.HOOP_OUT.index("com[1]"), ac.HOOP_OUT.index("inertia[1]")
+        x_h, w_b = np.zeros(6), np.zeros(6)
     pc = time.perf_counter
     acc = dict.fromkeys(["hoop setReal", "hoop doStep", "hoop getReal", "bus setReal", "bus doStep", "bus getReal"], 0.0)
     get_h(hc, h_out[0], h_out[1], h_out[2])
     get_b(bc, b_out[0], b_out[1], b_out[2])
+    yh, yb = h_out[2], b_out[2]
     n = int(round(stop / h))
     t_start = pc()
     for k in range(n):
         t = k * h
-        yh, yb = list(h_out[2]), list(b_out[2])
-        x, w = ij.solve(yh[i_mass], yh[i_com : i_com + 3], ac.ac_inertia(yh[i_inertia : i_inertia + 6]), np.array(yh[:6]), x_h, np.array(yb[6:9] + yb[3:6]), w_b)
-        x_h, w_b = x, w
-        for j, v in enumerate([*yb[0:3], *x[3:], *x[:3]]):
-            h_in[2][j] = v
-        for j in range(6):
-            b_in[2][j] = w[j]
+        if order == "interface-jacobian":
+            lh, lb = list(yh), list(yb)
+            x, w = ij.solve(lh[i_mass], lh[i_com : i_com + 3], ac.ac_inertia(lh[i_inertia : i_inertia + 6]), np.array([lh[j] for j in src]), x_h, np.array(lb[6:9] + lb[3:6]), w_b)
+            x_h, w_b = x, w
+            for j, v in enumerate([*lb[0:3], *x[3:], *x[:3]]):
+                h_in[2][j] = v
+            for j in range(nl):
+                b_in[2][j] = w[j]
+        else:
+            for j in range(nm):
+                h_in[2][j] = yb[j]
+            if order == "jacobi":
+                for j in range(nl):
+                    b_in[2][j] = yh[src[j]]
         t0 = pc()
         ok = set_h(hc, h_in[0], h_in[1], h_in[2]) == 0
         t1 = pc()
-        ok &= set_b(bc, b_in[0], b_in[1], b_in[2]) == 0
-        t2 = pc()
+        acc["hoop setReal"] += t1 - t0
+        if order != "gauss-seidel":
+            ok &= set_b(bc, b_in[0], b_in[1], b_in[2]) == 0
+            acc["bus setReal"] += pc() - t1
+        t0 = pc()
         ok &= step_h(hc, t, h, 1) == 0
-        t3 = pc()
+        t1 = pc()
         ok &= get_h(hc, h_out[0], h_out[1], h_out[2]) == 0
-        t4 = pc()
+        t2 = pc()
+        acc["hoop doStep"] += t1 - t0
+        acc["hoop getReal"] += t2 - t1
+        if order == "gauss-seidel":
+            for j in range(nl):
+                b_in[2][j] = yh[src[j]]
+            t0 = pc()
+            ok &= set_b(bc, b_in[0], b_in[1], b_in[2]) == 0
+            acc["bus setReal"] += pc() - t0
+        t0 = pc()
         ok &= step_b(bc, t, h, 1) == 0
-        t5 = pc()
+        t1 = pc()
         ok &= get_b(bc, b_out[0], b_out[1], b_out[2]) == 0
-        t6 = pc()
+        t2 = pc()
+        acc["bus doStep"] += t1 - t0
+        acc["bus getReal"] += t2 - t1
         if not ok:
             raise RuntimeError(f"an FMI call failed at t = {t}")
-        acc["hoop setReal"] += t1 - t0
-        acc["bus setReal"] += t2 - t1
-        acc["hoop doStep"] += t3 - t2
-        acc["hoop getReal"] += t4 - t3
-        acc["bus doStep"] += t5 - t4
-        acc["bus getReal"] += t6 - t5
     total = pc() - t_start
     angle = h_out[2][ac.HOOP_OUT.index("angle")]
     hoop.close()
@@ -98,18 +119,20 @@ def main():
     parser.add_argument("--stop", type=float, default=120.0)
     parser.add_argument("--step", type=float, default=0.01)
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--scheme", choices=list(ac.SCHEMES), default=ac.DEFAULT_SCHEME)
     args = parser.parse_args()
     n = int(round(args.stop / args.step))
-    print(f"coupled bus + hoop (spring, interface-Jacobian), {args.stop:g} s at {args.step * 1e3:g} ms = {n} steps; best of {args.repeat}")
-    print(f"hoop: set {len(ac.BASE_IN)} + doStep + get {len(ac.HOOP_OUT)} Reals per step; bus: set {len(ac.BUS_IN)} + doStep + get {len(ac.BUS_OUT)}")
+    print(f"coupled bus + hoop (spring, {args.scheme}), {args.stop:g} s at {args.step * 1e3:g} ms = {n} steps; best of {args.repeat}")
+    n_bus_in = len(ac.wiring_ports(ac.SCHEMES[args.scheme][0])[1])
+    print(f"hoop: set {len(ac.BASE_IN)} + doStep + get {len(ac.HOOP_OUT)} Reals per step; bus: set {n_bus_in} + doStep + get {len(ac.BUS_OUT)}")
 
-    best = min(_timed(lambda: ac.run_coupled("spring", h=args.step, stop=args.stop)) for _ in range(args.repeat))
+    best = min(_timed(lambda: ac.run_coupled("spring", h=args.step, stop=args.stop, scheme=args.scheme)) for _ in range(args.repeat))
     print(f"1. run_coupled (the example's loop): {best:.3f} s wall, {best / n * 1e6:.1f} us per step")
 
     runs = []
     for _ in range(args.repeat):
         timers = {}
-        wall = _timed(lambda: ac.run_coupled("spring", h=args.step, stop=args.stop, timers=timers))
+        wall = _timed(lambda: ac.run_coupled("spring", h=args.step, stop=args.stop, scheme=args.scheme, timers=timers))
         runs.append((wall, timers))
     wall, timers = min(runs, key=lambda x: x[0])
     inside = sum(timers.values())
@@ -120,7 +143,7 @@ def main():
     nat = []
     for _ in range(args.repeat):
         nt = {}
-        total, angle = native_loop(args.step, args.stop, nt)
+        total, angle = native_loop(args.step, args.stop, nt, args.scheme)
         nat.append((total, nt, angle))
     total, nt, angle = min(nat, key=lambda x: x[0])
     inside_n = sum(nt.values())

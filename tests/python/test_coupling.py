@@ -369,15 +369,15 @@ def test_free_floating_total_angular_momentum_stays_zero_at_first_order(drive, s
     by its spring, the first 40 s, theta 10° -> 64°, before the fast final approach and the latch
     at 54 s); g = 0; no external load; at rest at t = 0: total angular and linear momentum stay 0
     up to the explicit coupling's O(h), i.e. the worst |H_total| halves with the communication
-    step. The master's default scheme (interface-Jacobian; plain Gauss-Seidel diverges past
-    theta ~ 70°)."""
+    step. The master's default scheme (effector wiring, Jacobi: the bus integrates the hoop's
+    rigid inertia; plain full-wrench coupling diverges past theta ~ 70°)."""
     rows = []
     for h in MOMENTUM_STEPS:
         res = ac.run_coupled(drive, h=h, stop=stop)
         p_tot, h_tot = ac.total_momentum(res)
         h_mech = np.linalg.norm(ac.col(res, "hoop", "angularMomentum", 3), axis=1).max()
         rows.append((h, np.linalg.norm(h_tot, axis=1).max(), np.linalg.norm(p_tot, axis=1).max(), h_mech, math.degrees(ac.attitude_angle(res)[-1])))
-    print(f"\nfree-floating bus + hoop ({drive}), interface-Jacobian scheme, {stop:g} s:")
+    print(f"\nfree-floating bus + hoop ({drive}), {ac.DEFAULT_SCHEME} scheme, {stop:g} s:")
     print(f"{'h (ms)':>7} {'max|H_total| (N m s)':>21} {'ratio':>6} {'order':>6} {'max|P_total| (N s)':>19} {'ratio':>6} {'max|h_mech|':>12} {'attitude (deg)':>15}")
     for k, (h, eh, ep, hm, att) in enumerate(rows):
         if k:
@@ -392,21 +392,66 @@ def test_free_floating_total_angular_momentum_stays_zero_at_first_order(drive, s
     assert rows[-1][1] <= 1e-2 * rows[-1][3]
 
 
-def test_plain_explicit_coupling_diverges_past_the_added_mass_limit_and_the_default_scheme_does_not():
-    """README's warning: with the default bus, plain Gauss-Seidel coupling of the spring
-    deployment diverges once the hoop is past theta ~ 70° (the out-of-plane channels, started by
-    rounding, grow by ~1.2 per step and end in a non-finite input); the interface-Jacobian scheme
-    keeps them at rounding level over the same time."""
+def run_or_diverge(*args, **kw):
+    """run_coupled, or None if a non-finite value reached an FMU input (fmpy raises: diverged)."""
     from fmpy.fmi1 import FMICallException
 
     try:
-        res = ac.run_coupled("spring", h=0.01, stop=44.0, scheme="gauss-seidel")
-        worst = float(np.nanmax(np.abs(ac.col(res, "bus", "alpha", 3))))
-    except FMICallException:  # a NaN reached an input: diverged
-        worst = math.inf
+        return ac.run_coupled(*args, **kw)
+    except FMICallException:
+        return None
+
+
+def worst_alpha(res):
+    return math.inf if res is None else float(np.nanmax(np.abs(ac.col(res, "bus", "alpha", 3))))
+
+
+# A light bus (50 kg, inertia diag(20, 20, 15) kg·m² about its centre of mass, the hoop 1 m
+# above it): the hoop's rigid inertia about the attachment point already at its start (60 kg,
+# I_zz 29 kg·m² about OB_0 at theta = 10°) is above the bus's (15 kg·m² about z), so the plain
+# full-wrench loop's gain is above 1 from the first step. 3 s at 10 ms.
+LIGHT_BUS = {"mass": 50.0, "inertia[1]": 20.0, "inertia[2]": 20.0, "inertia[3]": 15.0}
+LIGHT_STOP = 3.0
+# The effector run's worst |H_total| against the largest relative angular momentum of the hoop
+# (the momentum being exchanged), i.e. the O(h) coupling error over these 3 s. Measured (with
+# the bus's RK4 substeps, 10 ms): 3.4e-3 (spring), 2.0e-2 (cycloidal: the profile starts from
+# rest, so the exchanged momentum is small and the first steps' O(h) weighs more); the bounds
+# leave a factor of about 3.
+LIGHT_H_REL_TOL = {"spring": 1e-2, "cycloidal": 6e-2}
+
+
+@pytest.mark.parametrize("drive", ["spring", "cycloidal"])
+def test_full_wrench_jacobi_diverges_on_a_light_bus_and_the_effector_wiring_does_not(drive):
+    """Plain full-wrench Jacobi (and Gauss-Seidel) coupling on the light bus: the base
+    accelerations and the wrench feed each other with a gain above 1 and blow up within the 3 s
+    (a NaN reaches an input, or |alpha| grows past 1 rad/s²). The effector wiring (the bus
+    integrates the hoop's rigid inertia, the hoop's bias wrench is the rest) over the same run:
+    finite, the out-of-plane channels at rounding level, total angular momentum conserved to the
+    coupling's O(h)."""
+    full = {s: worst_alpha(run_or_diverge(drive, h=0.01, stop=LIGHT_STOP, scheme=s, bus_params=LIGHT_BUS)) for s in ("jacobi", "gauss-seidel")}
+    eff = ac.run_coupled(drive, h=0.01, stop=LIGHT_STOP, scheme="effector-jacobi", bus_params=LIGHT_BUS)
+    alpha = ac.col(eff, "bus", "alpha", 3)
+    _, h_tot = ac.total_momentum(eff)
+    h_mech = np.linalg.norm(ac.col(eff, "hoop", "angularMomentum", 3), axis=1).max()
+    rel = np.linalg.norm(h_tot, axis=1).max() / h_mech
+    print(f"\n{drive} on a light bus, {LIGHT_STOP:g} s at 10 ms: max |bus alpha| full-wrench jacobi {full['jacobi']:.3e}, "
+          f"gauss-seidel {full['gauss-seidel']:.3e}; effector-jacobi {np.abs(alpha).max():.3e} rad/s² "
+          f"(out of plane {np.abs(alpha[:, [0, 2]]).max():.1e}), max |H_total| / max |h_mech| {rel:.2e}")
+    assert full["jacobi"] > 1.0 and full["gauss-seidel"] > 1.0  # rad/s²: diverged
+    assert np.isfinite(alpha).all() and np.abs(alpha).max() < 1e-2  # the deployment's own
+    assert np.abs(alpha[:, [0, 2]]).max() < 1e-12 * max(1.0, np.abs(alpha).max())  # rounding
+    assert rel <= LIGHT_H_REL_TOL[drive]
+
+
+def test_plain_explicit_coupling_diverges_past_the_added_mass_limit_and_the_default_scheme_does_not():
+    """README's warning: with the default bus, plain Gauss-Seidel coupling of the spring
+    deployment diverges once the hoop is past theta ~ 70° (the out-of-plane channels, started by
+    rounding, grow by ~1.2 per step and end in a non-finite input); the default scheme (effector
+    wiring, Jacobi) keeps them at rounding level over the same time."""
+    worst = worst_alpha(run_or_diverge("spring", h=0.01, stop=44.0, scheme="gauss-seidel"))
     ok = ac.run_coupled("spring", h=0.01, stop=44.0)
     alpha = ac.col(ok, "bus", "alpha", 3)
-    print(f"\nspring, 44 s at 10 ms: Gauss-Seidel max |bus alpha| {worst:.3e}; interface-Jacobian "
+    print(f"\nspring, 44 s at 10 ms: full-wrench Gauss-Seidel max |bus alpha| {worst:.3e}; {ac.DEFAULT_SCHEME} "
           f"{np.abs(alpha).max():.3e} rad/s² (out of plane: {np.abs(alpha[:, [0, 2]]).max():.1e})")
     assert worst > 1.0  # rad/s²: diverged (the deployment's own is ~1e-4)
     assert np.abs(alpha).max() < 1e-3 and np.abs(alpha[:, [0, 2]]).max() < 1e-9
@@ -414,24 +459,23 @@ def test_plain_explicit_coupling_diverges_past_the_added_mass_limit_and_the_defa
 
 # --- the same system as SSP and as a container ---------------------------------------------------
 
-# The torque-driven (spring) system's first 20 s (2000 steps at 10 ms, theta 10° -> 25°): plain
-# Jacobi and Gauss-Seidel coupling are stable there (the added-mass gain is below 1 until theta
-# ~ 70°, see ac.InterfaceJacobian), and fmpy's SSP runner and fmucontainer can only do those.
-SSP_STOP = 20.0
+# The torque-driven (spring) system with the effector wiring over the whole deployment (it
+# latches at 54.45 s; 12 000 steps at 10 ms): fmpy's SSP runner and fmucontainer do plain
+# Jacobi / Gauss-Seidel, which the effector wiring makes stable.
+SSP_STOP = 120.0
 SSP_STEP = 0.01
-# Compared: the hoop's angle, the bus's attitude and rate, the interface torque (each group of
-# components against the group's largest magnitude).
+# Compared: the hoop's angle, the bus's attitude and rate, the bias torque the bus receives
+# (each group of components against the group's largest magnitude).
 COMPARED = {
     "hoop.angle": ["hoop.angle"],
     "bus.quaternion": vec("bus.quaternion", 4),
     "bus.omega": vec("bus.omega", 3),
-    "hoop.base.torque": vec("hoop.base.torque", 3),
+    "hoop.base.biasTorque": vec("hoop.base.biasTorque", 3),
 }
-# The same scheme and inputs in another host: only the rounding of fmpy's time sum (t += h, where
-# the master takes k h) differs, which moves the torque-driven hoop's communication points by
-# ~1e-14 s; measured: up to 2e-14 of the scale for angle, attitude and rate, 8.8e-13 for the
-# interface torque (simulate_ssp). 1e-11 leaves a margin of 10 over the largest.
-SAME_SCHEME_TOL = 1e-11
+# The same scheme and inputs in another host: only the rounding of fmpy's time sum (t += h,
+# where the master takes k h) differs, which moves the torque-driven hoop's communication points
+# by ~1e-14 s ... 1e-12 s (the sum's rounding grows with the number of steps).
+SAME_SCHEME_TOL = 1e-9
 
 
 def compare_groups(label, got_of, runs):
@@ -448,26 +492,25 @@ def compare_groups(label, got_of, runs):
             d = max(np.abs(got_of(x) - res[x][1 : n + 1]).max() for x in names) / scale
             worst[run_label] = max(worst[run_label], d)
             cells.append(f"vs {run_label} {d:9.2e}")
-        print(f"  {group:18} " + "   ".join(cells))
+        print(f"  {group:22} " + "   ".join(cells))
     return worst
 
 
 @pytest.fixture(scope="module")
 def spring_runs():
-    """The master's spring runs over the first 20 s in the variants the hosts below reproduce."""
+    """The master's spring runs (effector wiring) in the variants the hosts below reproduce."""
+    run = lambda scheme, first: ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme=scheme, first_inputs=first)  # noqa: E731
     return {
-        "jacobi, zero first inputs": ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="jacobi", first_inputs="zero"),
-        "jacobi, initialized": ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="jacobi", first_inputs="initialized"),
-        "gauss-seidel, initialized": ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="gauss-seidel", first_inputs="initialized"),
-        "gauss-seidel": ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme="gauss-seidel"),
-        "interface-jacobian": ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP),
+        "jacobi, zero first inputs": run("effector-jacobi", "zero"),
+        "jacobi, initialized": run("effector-jacobi", "initialized"),
+        "gauss-seidel, initialized": run("effector-gauss-seidel", "initialized"),
     }
 
 
 def test_ssp_run_by_simulate_ssp_matches_the_master_script(tmp_path, spring_runs):
     """fmpy's simulate_ssp steps all FMUs from the previous step's outputs (Jacobi) and starts
-    every connected input at 0.0: the master's Jacobi run with zero first inputs, to rounding.
-    Against the master's Gauss-Seidel run it differs at O(h) (printed)."""
+    every connected input at 0.0: the master's effector-Jacobi run with zero first inputs, to the
+    rounding of its time sum. Against the master's Gauss-Seidel run it differs at O(h)."""
     from fmpy.ssp.simulation import simulate_ssp
 
     system = ac.coupled_system(hoop_fmu=fmu_file("DoubleHoopTruss"), bus_fmu=fmu_file("SpacecraftBus"))
@@ -476,16 +519,18 @@ def test_ssp_run_by_simulate_ssp_matches_the_master_script(tmp_path, spring_runs
     n = int(round(SSP_STOP / SSP_STEP))
     assert len(r) in (n, n + 1)  # fmpy's time sum may take one more step
     r = r[:n]  # row k is labelled t_k but holds the outputs at t_(k+1) = the master's row k + 1
+    assert r["hoop.angle"][-1] == spring_runs["jacobi, zero first inputs"]["hoop.angle"][-1]  # latched at phi in both
     worst = compare_groups("simulate_ssp", lambda x: r[x], spring_runs)
     assert worst["jacobi, zero first inputs"] <= SAME_SCHEME_TOL
-    assert worst["gauss-seidel"] > 1e3 * SAME_SCHEME_TOL  # the comparison tells schemes apart
+    assert worst["gauss-seidel, initialized"] > 1e3 * SAME_SCHEME_TOL  # the comparison tells schemes apart
 
 
 @pytest.mark.parametrize("sequential", [False, True])
 def test_container_fmu_matches_the_master_script(tmp_path, sequential, spring_runs):
     """fmucontainer's container of the same system, run by fmpy's simulate_fmu: its default mode
     is Jacobi, `sequential` Gauss-Seidel in the configuration's order (hoop, bus); it initializes
-    the FMUs in that order with the links passed, so the bus starts loaded with the hoop's W(0)."""
+    the FMUs in that order with the links passed, so the bus starts with the hoop's outputs at
+    t = 0 on its inputs."""
     import shutil
 
     for ident in ("DoubleHoopTruss", "SpacecraftBus"):
