@@ -7,7 +7,11 @@
 //!   in Initialization Mode); an invalid one is an `fmi2Error` that names it.
 //! - `fmi2DoStep(tc, h)` integrates the bus from `tc` to `tc + h` under `force` and `torque`
 //!   as set at `tc`, held over the step (RK4, substeps of at most 1 ms: `ceil(h / 1 ms)`
-//!   equal ones). `fmi2SetupExperiment`'s tolerance is accepted and not used: the integrator
+//!   equal ones), with the rigid load of `load.mass`, `load.com`, `load.inertia` (as set at
+//!   `tc`, held) integrated with the bus ([`crate::bus::LoadInertia`]); all zero (the default)
+//!   is no load. A load that is not finite, has a negative mass, or makes bus + load not
+//!   positive definite is an `fmi2Error` of the step (or of `fmi2ExitInitializationMode`)
+//!   that changes nothing; a negative `load.mass` is refused already by `fmi2SetReal`. `fmi2SetupExperiment`'s tolerance is accepted and not used: the integrator
 //!   has a fixed step.
 //! - **Outputs change only in `fmi2DoStep`** (in Initialization Mode they are computed from
 //!   the start values and inputs): `alpha` and `accel` at `t` are the bus's at `t` under the
@@ -23,13 +27,13 @@ use super::common::{
 };
 use super::status::{Fmi2Error, Fmi2Res};
 use super::unit::{FmuState, Unit, foreign_state};
-use crate::bus::{Bus, BusLoad, BusOutputs, BusState};
+use crate::bus::{Bus, BusLoad, BusOutputs, BusState, LoadInertia};
 use crate::variables::bus::{self as busvars, BusRole, BusTable, INPUT_COUNT, Quantity};
 use crate::variables::{Causality, VarType};
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 /// Serialized-state format version of the bus; bump it on any layout change.
-pub const BUS_STATE_FORMAT_VERSION: u32 = 1;
+pub const BUS_STATE_FORMAT_VERSION: u32 = 2;
 
 /// The values that make up an FMU state of the bus (everything but identity, logging and
 /// the model cache).
@@ -47,6 +51,8 @@ pub struct BusSaved {
     motion: BusState,
     /// The load held over the last step (at initialization: the start inputs).
     held: BusLoad,
+    /// The rigid load's mass properties held over the last step (idem).
+    held_inertia: LoadInertia,
 }
 
 /// One instance of the bus FMU.
@@ -95,6 +101,7 @@ impl BusInstance {
             initialized: false,
             motion: BusState::default(),
             held: BusLoad::default(),
+            held_inertia: LoadInertia::default(),
         }
     }
 
@@ -117,11 +124,16 @@ impl BusInstance {
         if self.v.initialized && self.bus.is_some() {
             return Ok(());
         }
-        self.model()?;
+        let bus = self.model()?;
         let s = busvars::initial_state(&self.v.params, self.v.start_time)
             .map_err(|e| Fmi2Error::error(format!("cannot build the bus: {e}")))?;
+        let held = busvars::load(&self.v.inputs);
+        let held_inertia = busvars::load_inertia(&self.v.inputs);
+        bus.outputs_with(&s, &held, &held_inertia)
+            .map_err(|e| Fmi2Error::error(format!("the inputs load.*: {e}")))?;
         self.v.motion = s;
-        self.v.held = busvars::load(&self.v.inputs);
+        self.v.held = held;
+        self.v.held_inertia = held_inertia;
         self.v.initialized = true;
         Ok(())
     }
@@ -131,7 +143,8 @@ impl BusInstance {
             .bus
             .as_ref()
             .ok_or_else(|| Fmi2Error::error("the bus was not built"))?;
-        Ok(bus.outputs(&self.v.motion, &self.v.held))
+        bus.outputs_with(&self.v.motion, &self.v.held, &self.v.held_inertia)
+            .map_err(|e| Fmi2Error::error(format!("the held inputs load.*: {e}")))
     }
 }
 
@@ -265,6 +278,14 @@ impl Unit for BusInstance {
             if !x.is_finite() {
                 return Err(Fmi2Error::error(format!("{} = {x} is not finite", v.name)));
             }
+            if let Some(lo) = v.min
+                && x < lo
+            {
+                return Err(Fmi2Error::error(format!(
+                    "{} = {x} is below its minimum {lo}",
+                    v.name
+                )));
+            }
             new.push((v.role, x));
         }
         for (role, x) in new {
@@ -324,13 +345,15 @@ impl Unit for BusInstance {
         let t_end = check_step(self.v.time, self.v.stop_time, tc, h)?;
         let bus = self.model()?;
         let load = busvars::load(&self.v.inputs);
+        let inertia = busvars::load_inertia(&self.v.inputs);
         let mut s = self.v.motion;
         s.t = tc;
-        bus.step(&mut s, &load, t_end - tc)
+        bus.step_with(&mut s, &load, &inertia, t_end - tc)
             .map_err(|e| Fmi2Error::error(format!("step from t = {tc} to {t_end}: {e}")))?;
         s.t = t_end;
         self.v.motion = s;
         self.v.held = load;
+        self.v.held_inertia = inertia;
         self.v.time = t_end;
         Ok(Fmi2Res::Ok)
     }
@@ -352,7 +375,7 @@ impl Unit for BusInstance {
         }
         let old = std::mem::replace(&mut self.v, (**s).clone());
         if self.v.initialized
-            && let Err(e) = self.model()
+            && let Err(e) = self.model().and_then(|_| self.outputs())
         {
             self.v = old;
             return Err(e);
@@ -375,6 +398,7 @@ impl Unit for BusInstance {
             initialized,
             motion,
             held,
+            held_inertia,
         } = s.as_ref();
         let mut b = state_header(BUS_STATE_FORMAT_VERSION, self.core.guid());
         b.push(state.code());
@@ -408,6 +432,12 @@ impl Unit for BusInstance {
         let BusLoad { force, torque } = held;
         put_vector(&mut b, force);
         put_vector(&mut b, torque);
+        let LoadInertia { mass, com, inertia } = held_inertia;
+        put_f64(&mut b, *mass);
+        put_vector(&mut b, com);
+        for x in inertia.iter() {
+            put_f64(&mut b, *x);
+        }
         seal_state(&mut b);
         Ok(b)
     }
@@ -435,7 +465,8 @@ impl Unit for BusInstance {
         let time = r.f64().ok_or_else(t)?;
         let initialized = r.u8().ok_or_else(t)? != 0;
         let mut vals = [0.0; 1 + 3 + 3 + 4 + 3 + 3 + 3];
-        for x in &mut vals {
+        let mut held_inertia = [0.0; 1 + 3 + 9];
+        for x in vals.iter_mut().chain(held_inertia.iter_mut()) {
             *x = r.f64().ok_or_else(t)?;
         }
         if !r.is_done() {
@@ -445,6 +476,7 @@ impl Unit for BusInstance {
             .iter()
             .chain(&inputs)
             .chain(&vals)
+            .chain(&held_inertia)
             .chain([&start_time, &stop, &time])
             .all(|x| x.is_finite());
         if !finite {
@@ -497,6 +529,12 @@ impl Unit for BusInstance {
             held: BusLoad {
                 force: Vector3::new(fx, fy, fz),
                 torque: Vector3::new(tx, ty, tz),
+            },
+            held_inertia: LoadInertia {
+                mass: held_inertia[0],
+                com: Vector3::new(held_inertia[1], held_inertia[2], held_inertia[3]),
+                // Column-major, as serialized.
+                inertia: Matrix3::from_column_slice(&held_inertia[4..]),
             },
         })))
     }

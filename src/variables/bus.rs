@@ -14,7 +14,11 @@
 //!
 //! - parameters: `mass`, `inertia[1..6]`, `attach[1..3]`, `omega_start[1..3]`, and
 //!   `quaternion_start[1..4]` (initial attitude; added to the contract, default identity);
-//! - inputs (B, about the attachment point): `force[1..3]`, `torque[1..3]`;
+//! - inputs (B, about the attachment point): `force[1..3]`, `torque[1..3]`, and the mass
+//!   properties of a rigid load the bus integrates with itself (state-effector coupling, see
+//!   [`crate::bus`]): `load.mass`, `load.com[1..3]` (from the attachment point),
+//!   `load.inertia[1..6]` (about the attachment point, tensor elements as `inertia`), all 0
+//!   by default (no load: `force`/`torque` are the whole load);
 //! - outputs: `omega`, `alpha`, `accel` (B; connect to a mechanism's `base.omega`,
 //!   `base.alpha`, `base.accel`), `quaternion`, `position`, `velocity` (centre of mass, I),
 //!   `attach.position`, `attach.velocity` (I), `momentum`, `angularMomentum` (about I's
@@ -28,7 +32,7 @@
 //! ```
 
 use super::{Causality, Initial, UnitDef, VarType, Variability, Variable};
-use crate::bus::{BusLoad, BusParams, BusState};
+use crate::bus::{BusLoad, BusParams, BusState, LoadInertia};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 /// `modelIdentifier` (and file stem) of the FMU.
@@ -140,7 +144,8 @@ pub enum BusRole {
     /// A parameter: index into the parameter vector ([`PARAMS`] in order, components
     /// flattened; see [`param::MASS`] …).
     Param(usize),
-    /// An input: 0..3 `force`, 3..6 `torque`.
+    /// An input: 0..3 `force`, 3..6 `torque`, 6 `load.mass`, 7..10 `load.com`, 10..16
+    /// `load.inertia` (see [`input`]).
     Input(usize),
     /// An output: quantity and component (0-based).
     Output(Quantity, usize),
@@ -155,6 +160,8 @@ pub struct Group {
     pub unit: Option<&'static str>,
     /// Start values, one per component (parameters and inputs).
     pub start: &'static [f64],
+    /// Minimum of every component (`None`: none).
+    pub min: Option<f64>,
     /// Description of the whole group.
     pub description: &'static str,
 }
@@ -165,12 +172,14 @@ pub const PARAMS: [Group; 5] = [
         name: "mass",
         unit: Some("kg"),
         start: &[1000.0],
+        min: None,
         description: "Mass of the bus",
     },
     Group {
         name: "inertia",
         unit: Some("kg.m2"),
         start: &[800.0, 900.0, 600.0, 0.0, 0.0, 0.0],
+        min: None,
         description: "Inertia tensor of the bus about its centre of mass, in B: elements I_xx, \
                       I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements: products of inertia carry \
                       the minus sign); symmetric positive definite",
@@ -179,6 +188,7 @@ pub const PARAMS: [Group; 5] = [
         name: "attach",
         unit: Some("m"),
         start: &[0.0, 0.0, 1.0],
+        min: None,
         description: "Attachment point (origin of B, where the mechanism's base is mounted) \
                       relative to the bus's centre of mass, in B",
     },
@@ -186,12 +196,14 @@ pub const PARAMS: [Group; 5] = [
         name: "omega_start",
         unit: Some("rad/s"),
         start: &[0.0, 0.0, 0.0],
+        min: None,
         description: "Initial angular velocity of B relative to I, in B",
     },
     Group {
         name: "quaternion_start",
         unit: None,
         start: &[1.0, 0.0, 0.0, 0.0],
+        min: None,
         description: "Initial attitude (w, x, y, z): rotation from B to I; normalized at \
                       initialization (must be finite and non-zero)",
     },
@@ -214,25 +226,70 @@ pub mod param {
 }
 
 /// The inputs (continuous, start 0), in the order of the input vector.
-pub const INPUTS: [Group; 2] = [
+pub const INPUTS: [Group; 5] = [
     Group {
         name: "force",
         unit: Some("N"),
         start: &[0.0, 0.0, 0.0],
-        description: "Force applied to the bus at the attachment point, in B (connect the \
-                      mechanism's base.force); held over each step",
+        min: None,
+        description: "Force applied to the bus at the attachment point, in B; held over each \
+                      step. Connect the mechanism's base.force (with load.* = 0), or its \
+                      base.biasForce when load.* carry its mass properties",
     },
     Group {
         name: "torque",
         unit: Some("N.m"),
         start: &[0.0, 0.0, 0.0],
-        description: "Torque about the attachment point applied to the bus, in B (connect the \
-                      mechanism's base.torque); held over each step",
+        min: None,
+        description: "Torque about the attachment point applied to the bus, in B; held over \
+                      each step. Connect the mechanism's base.torque (with load.* = 0), or its \
+                      base.biasTorque when load.* carry its mass properties",
+    },
+    Group {
+        name: "load.mass",
+        unit: Some("kg"),
+        start: &[0.0],
+        min: Some(0.0),
+        description: "Mass of a rigid load the bus integrates with itself (connect the \
+                      mechanism's mass; then force/torque must be its bias wrench); held over \
+                      each step; 0 with load.com and load.inertia 0: no load",
+    },
+    Group {
+        name: "load.com",
+        unit: Some("m"),
+        start: &[0.0, 0.0, 0.0],
+        min: None,
+        description: "Centre of mass of the rigid load relative to the attachment point, in B \
+                      (connect the mechanism's com); held over each step",
+    },
+    Group {
+        name: "load.inertia",
+        unit: Some("kg.m2"),
+        start: &[0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        min: None,
+        description: "Inertia tensor of the rigid load about the attachment point, in B: \
+                      elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the \
+                      mechanism's inertia output, which it connects to); held over each step; \
+                      bus + load must be positive definite",
     },
 ];
 
-/// Number of inputs (force and torque components).
-pub const INPUT_COUNT: usize = 6;
+/// Indices into the input vector.
+pub mod input {
+    /// `force[1]`.
+    pub const FORCE: usize = 0;
+    /// `torque[1]`.
+    pub const TORQUE: usize = 3;
+    /// `load.mass`.
+    pub const LOAD_MASS: usize = 6;
+    /// `load.com[1]`.
+    pub const LOAD_COM: usize = 7;
+    /// `load.inertia[1]`; `load.inertia[k]` is `LOAD_INERTIA + k - 1`.
+    pub const LOAD_INERTIA: usize = 10;
+}
+
+/// Number of inputs (force, torque and load components).
+pub const INPUT_COUNT: usize = 16;
 
 /// An output group and the groups (parameter or input names) its value at initialization
 /// depends on (`<InitialUnknowns>`).
@@ -263,6 +320,7 @@ const fn out(
             name,
             unit,
             start: &[],
+            min: None,
             description,
         },
         depends_on,
@@ -276,6 +334,9 @@ const LOADED: &[&str] = &[
     "omega_start",
     "force",
     "torque",
+    "load.mass",
+    "load.com",
+    "load.inertia",
 ];
 
 /// The outputs (continuous, `initial="calculated"`), in table order.
@@ -294,8 +355,9 @@ pub const OUTPUTS: [OutputSpec; 11] = [
         3,
         Some("rad/s2"),
         "Angular acceleration of B relative to I, in B, at this time under the inputs held over \
-         the last step (at initialization: the start inputs); connect to base.alpha",
-        &["inertia", "attach", "omega_start", "force", "torque"],
+         the last step (at initialization: the start inputs), the load's mass properties \
+         included; connect to base.alpha",
+        LOADED,
     ),
     out(
         Quantity::Accel,
@@ -303,7 +365,8 @@ pub const OUTPUTS: [OutputSpec; 11] = [
         3,
         Some("m/s2"),
         "Inertial acceleration of the attachment point, in B, at this time under the inputs \
-         held over the last step (at initialization: the start inputs); connect to base.accel",
+         held over the last step (at initialization: the start inputs), the load's mass \
+         properties included; connect to base.accel",
         LOADED,
     ),
     out(
@@ -428,7 +491,7 @@ impl BusTable {
                 start,
                 unit: g.unit,
                 display_unit: display_of(g.unit),
-                min: None,
+                min: g.min,
                 max: None,
                 description,
                 role,
@@ -535,15 +598,21 @@ impl BusTable {
     }
 }
 
+/// The tensor `[[xx, xy, zx], [xy, yy, yz], [zx, yz, zz]]` of the elements
+/// `(xx, yy, zz, xy, yz, zx)`.
+fn tensor(e: [f64; 6]) -> Matrix3<f64> {
+    let [ixx, iyy, izz, ixy, iyz, izx] = e;
+    Matrix3::new(ixx, ixy, izx, ixy, iyy, iyz, izx, iyz, izz)
+}
+
 /// The bus's physical parameters from the parameter vector (`param::COUNT` values; missing
 /// ones read as NaN, which [`crate::bus::Bus::new`] rejects).
 pub fn bus_params(p: &[f64]) -> BusParams {
     let x = |k: usize| p.get(k).copied().unwrap_or(f64::NAN);
     let i = |k: usize| x(param::INERTIA + k);
-    let (ixx, iyy, izz, ixy, iyz, izx) = (i(0), i(1), i(2), i(3), i(4), i(5));
     BusParams {
         mass: x(param::MASS),
-        inertia: Matrix3::new(ixx, ixy, izx, ixy, iyy, iyz, izx, iyz, izz),
+        inertia: tensor([i(0), i(1), i(2), i(3), i(4), i(5)]),
         attach: Vector3::new(x(param::ATTACH), x(param::ATTACH + 1), x(param::ATTACH + 2)),
     }
 }
@@ -581,10 +650,22 @@ pub fn initial_state(p: &[f64], t0: f64) -> Result<BusState, String> {
 
 /// The load of the input vector: `force`, `torque`.
 pub fn load(inputs: &[f64; INPUT_COUNT]) -> BusLoad {
-    let [fx, fy, fz, tx, ty, tz] = *inputs;
+    let v = |k: usize| Vector3::new(inputs[k], inputs[k + 1], inputs[k + 2]);
     BusLoad {
-        force: Vector3::new(fx, fy, fz),
-        torque: Vector3::new(tx, ty, tz),
+        force: v(input::FORCE),
+        torque: v(input::TORQUE),
+    }
+}
+
+/// The rigid load's mass properties of the input vector: `load.mass`, `load.com`,
+/// `load.inertia`.
+pub fn load_inertia(inputs: &[f64; INPUT_COUNT]) -> LoadInertia {
+    let k = input::LOAD_COM;
+    let i = |j: usize| inputs[input::LOAD_INERTIA + j];
+    LoadInertia {
+        mass: inputs[input::LOAD_MASS],
+        com: Vector3::new(inputs[k], inputs[k + 1], inputs[k + 2]),
+        inertia: tensor([i(0), i(1), i(2), i(3), i(4), i(5)]),
     }
 }
 

@@ -850,3 +850,347 @@ fn packaged_bus_fmu_matches_the_rlib_and_serves_only_the_bus() {
     }
     let _ = std::fs::remove_dir_all(dir);
 }
+
+// ---------------------------------------------------------------------------------------
+// The rigid load of `load.mass`, `load.com`, `load.inertia` (state-effector coupling).
+
+/// One 6×6 Cholesky solve against the single body's 3×3 inverse, both backward stable: they
+/// agree to ~κ ε, κ ≈ 4.5 the condition number of bus + load about O (tests/it/bus.rs
+/// prints it), so ~1e-15 (measured there ≤ 8.4e-16); 1e-14 leaves a factor of ten for the
+/// sums that build the right-hand sides and the element-wise input of the tensors.
+const LOAD_ROUNDING_TOL: f64 = 1e-14;
+
+/// A rigid load: 300 kg, centre of mass (0.4, 0.3, 2.5) m from the attachment point, an
+/// inertia about its centre of mass with products of inertia. Returns (m, c, I about O).
+fn rigid_load() -> (f64, Vector3<f64>, Matrix3<f64>) {
+    let (m, c) = (300.0, Vector3::new(0.4, 0.3, 2.5));
+    let i_c = Matrix3::new(400.0, -20.0, 10.0, -20.0, 350.0, 30.0, 10.0, 30.0, 500.0);
+    (m, c, i_c + shift(m, &c))
+}
+
+fn shift(m: f64, c: &Vector3<f64>) -> Matrix3<f64> {
+    (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * m
+}
+
+/// Tensor elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx.
+fn elements(i: &Matrix3<f64>) -> [f64; 6] {
+    [i.m11, i.m22, i.m33, i.m12, i.m23, i.m31]
+}
+
+/// `params` with `name[1..]` replaced by `values` (appended: the last set wins).
+fn with(params: &[(&str, f64)], name: &str, values: &[f64]) -> Vec<(String, f64)> {
+    let mut p: Vec<(String, f64)> = params.iter().map(|(n, x)| (n.to_string(), *x)).collect();
+    for (i, x) in values.iter().enumerate() {
+        let n = if values.len() == 1 {
+            name.to_string()
+        } else {
+            format!("{name}[{}]", i + 1)
+        };
+        p.push((n, *x));
+    }
+    p
+}
+
+fn borrow(p: &[(String, f64)]) -> Vec<(&str, f64)> {
+    p.iter().map(|(n, x)| (n.as_str(), *x)).collect()
+}
+
+/// GENERAL's bus with the rigid load's `load.*` inputs set.
+fn loaded(params: &[(&str, f64)]) -> Vec<(String, f64)> {
+    let (m, c, i) = rigid_load();
+    let p = with(params, "load.mass", &[m]);
+    let p = with(&borrow(&p), "load.com", c.as_slice());
+    with(&borrow(&p), "load.inertia", &elements(&i))
+}
+
+/// GENERAL's bus and the rigid load as one bus: combined mass, inertia about the combined
+/// centre of mass, attachment point relative to it (parallel axes), the same start motion
+/// and inputs (without `load.*`).
+fn combined(params: &[(&str, f64)]) -> Vec<(String, f64)> {
+    let p = screwfmu::variables::bus::bus_params(&{
+        let t = table();
+        let mut v = t.default_params();
+        for (n, x) in params {
+            if let Some(screwfmu::variables::bus::BusRole::Param(k)) = t.by_name(n).map(|v| v.role)
+            {
+                v[k] = *x;
+            }
+        }
+        v
+    });
+    let (ml, cl, il) = rigid_load();
+    let m = p.mass + ml;
+    let r = -p.attach;
+    let c = (r * p.mass + cl * ml) / m;
+    let i = p.inertia + shift(p.mass, &(r - c)) + (il - shift(ml, &cl)) + shift(ml, &(cl - c));
+    let q = with(params, "mass", &[m]);
+    let q = with(&borrow(&q), "inertia", &elements(&i));
+    with(&borrow(&q), "attach", (-c).as_slice())
+}
+
+/// The rigid load's bias wrench on the bus at angular velocity `w` (B): its wrench at zero
+/// bus acceleration, `(−m ω × (ω × c), −ω × I_O ω)`.
+fn load_bias(w: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    let (m, c, i) = rigid_load();
+    (-(w.cross(&w.cross(&c)) * m), -w.cross(&(i * w)))
+}
+
+fn ext_wrench() -> (Vector3<f64>, Vector3<f64>) {
+    let g = |n: &str| GENERAL.iter().find(|x| x.0 == n).unwrap().1;
+    (
+        Vector3::new(g("force[1]"), g("force[2]"), g("force[3]")),
+        Vector3::new(g("torque[1]"), g("torque[2]"), g("torque[3]")),
+    )
+}
+
+#[test]
+fn at_rest_a_rigid_load_gives_the_alpha_and_accel_of_one_bus_with_the_combined_mass_properties() {
+    let rest = with(GENERAL, "omega_start", &[0.0, 0.0, 0.0]);
+    let b = Bus::new(&borrow(&loaded(&borrow(&rest))), true);
+    let one = Bus::new(&borrow(&combined(&borrow(&rest))), true);
+    // At initialization (the start inputs: GENERAL's force and torque, the load).
+    let (a, a1) = (b.vec3("alpha"), one.vec3("alpha"));
+    let (o, o1) = (b.vec3("accel"), one.vec3("accel"));
+    let (ea, eo) = ((a - a1).norm() / a1.norm(), (o - o1).norm() / o1.norm());
+    assert!(
+        ea <= LOAD_ROUNDING_TOL && eo <= LOAD_ROUNDING_TOL,
+        "{ea:e} {eo:e}"
+    );
+    // Not vacuous: the bus without the load is far off.
+    let bare = Bus::new(&borrow(&rest), true);
+    assert!((bare.vec3("alpha") - a1).norm() > 0.1 * a1.norm());
+    // The step's force and torque; and a new load shows after the next step only.
+    b.set3("torque", [0.0, 3.0, 0.0]);
+    b.set3("force", [0.0, 0.0, 0.0]);
+    one.set3("torque", [0.0, 3.0, 0.0]);
+    one.set3("force", [0.0, 0.0, 0.0]);
+    assert_eq!(b.vec3("alpha"), a);
+    // SAFETY: live instances.
+    unsafe {
+        assert_eq!(fmi2_reset(b.c), fmi2OK);
+        assert_eq!(fmi2_reset(one.c), fmi2OK);
+    }
+    for (x, p) in [
+        (&b, loaded(&borrow(&rest))),
+        (&one, combined(&borrow(&rest))),
+    ] {
+        for (n, v) in &p {
+            assert_eq!(x.set(n, *v), fmi2OK);
+        }
+        x.set3("force", [0.0, 0.0, 0.0]);
+        x.set3("torque", [0.0, 3.0, 0.0]);
+        x.init();
+    }
+    let (a, a1) = (b.vec3("alpha"), one.vec3("alpha"));
+    let (o, o1) = (b.vec3("accel"), one.vec3("accel"));
+    assert!((a - a1).norm() <= LOAD_ROUNDING_TOL * a1.norm(), "{a} {a1}");
+    assert!((o - o1).norm() <= LOAD_ROUNDING_TOL * o1.norm(), "{o} {o1}");
+}
+
+#[test]
+fn a_tumbling_bus_fed_the_loads_bias_wrench_each_step_converges_to_the_one_body_at_first_order() {
+    // GENERAL (tumbling, tilted, force and torque) with the rigid load's mass properties in
+    // load.*, force/torque = GENERAL's + the load's bias wrench at the bus's ω, computed
+    // here at each communication point and held over the step; against one bus with the
+    // combined mass properties and GENERAL's force and torque. The held bias lags ω by up to
+    // h: the error at T is O(h).
+    let t_end = 2.0;
+    let (fe, te) = ext_wrench();
+    let mut rows = Vec::new();
+    for n in [50usize, 100, 200, 400] {
+        let h = t_end / n as f64;
+        let b = Bus::new(&borrow(&loaded(GENERAL)), true);
+        let one = Bus::new(&borrow(&combined(GENERAL)), true);
+        // The combined centre of mass starts at rest in `one`, while in `b` the bus's does:
+        // the attachment point's velocities differ by the constant velocity of the combined
+        // centre of mass in `b`, its positions by that times t plus the start offset.
+        let dv = b.vec3("attach.velocity") - one.vec3("attach.velocity");
+        let dp = b.vec3("attach.position") - one.vec3("attach.position");
+        for k in 0..n {
+            let (fb, tb) = load_bias(&b.vec3("omega"));
+            b.set3("force", (fe + fb).into());
+            b.set3("torque", (te + tb).into());
+            let tc = k as f64 * h;
+            let next = if k + 1 == n {
+                t_end
+            } else {
+                (k + 1) as f64 * h
+            };
+            assert_eq!(b.step(tc, next - tc), fmi2OK);
+            assert_eq!(one.step(tc, next - tc), fmi2OK);
+        }
+        let w1 = one.vec3("omega");
+        let e_w = (b.vec3("omega") - w1).norm() / w1.norm();
+        let e_q = b.attitude().angle_to(&one.attitude());
+        let v1 = one.vec3("attach.velocity");
+        let e_v = (b.vec3("attach.velocity") - dv - v1).norm() / v1.norm();
+        let p1 = one.vec3("attach.position");
+        let e_p = (b.vec3("attach.position") - dp - dv * t_end - p1).norm() / p1.norm();
+        rows.push([h, e_w, e_q, e_v, e_p]);
+    }
+    println!(
+        "h [s]     |Δω|/|ω|   attitude [rad]  |Δv_O|/|v_O|  |Δr_O|/|r_O|   (at t = {t_end} s)"
+    );
+    for r in &rows {
+        println!(
+            "{:.4}   {:.3e}   {:.3e}       {:.3e}     {:.3e}",
+            r[0], r[1], r[2], r[3], r[4]
+        );
+    }
+    for k in 1..rows.len() {
+        for j in 1..5 {
+            // First order: halving h halves each error (2 within ±15 %: the O(h²) remainder
+            // at these steps).
+            let ratio = rows[k - 1][j] / rows[k][j];
+            assert!(
+                (1.7..=2.3).contains(&ratio),
+                "column {j} ratio {ratio}: {rows:?}"
+            );
+        }
+    }
+    // Small at 5 ms: ω to 2e-4 relative.
+    assert!(rows[3][1] < 2e-4, "{rows:?}");
+}
+
+#[test]
+fn with_the_load_inputs_at_zero_the_bus_is_bit_for_bit_the_one_without_them() {
+    let names: Vec<String> = std::iter::once("load.mass".to_string())
+        .chain((1..=3).map(|i| format!("load.com[{i}]")))
+        .chain((1..=6).map(|i| format!("load.inertia[{i}]")))
+        .collect();
+    let never = Bus::new(GENERAL, true);
+    let zero = Bus::new(GENERAL, true);
+    for n in &names {
+        assert_eq!(zero.set(n, 0.0), fmi2OK);
+    }
+    assert_eq!(never.all_bits(), zero.all_bits());
+    let a = run_bits(&never, 0, 60);
+    let mut b = Vec::new();
+    for k in 0..60 {
+        for n in &names {
+            assert_eq!(zero.set(n, 0.0), fmi2OK);
+        }
+        b.extend(run_bits(&zero, k, 1));
+    }
+    assert_eq!(a, b);
+    // Not vacuous: a load changes the run.
+    let l = Bus::new(&borrow(&loaded(GENERAL)), true);
+    assert_ne!(run_bits(&l, 0, 60), a);
+}
+
+#[test]
+fn bad_load_inputs_are_errors_that_change_nothing() {
+    let b = Bus::new(&borrow(&loaded(GENERAL)), true);
+    b.run(0.0, 0.05, 0.01);
+    let before = b.all_bits();
+    for (name, x, what) in [
+        ("load.mass", -1.0, "load.mass = -1 is below its minimum 0"),
+        ("load.mass", f64::NAN, "load.mass = NaN is not finite"),
+        (
+            "load.com[2]",
+            f64::INFINITY,
+            "load.com[2] = inf is not finite",
+        ),
+        (
+            "load.inertia[5]",
+            f64::NAN,
+            "load.inertia[5] = NaN is not finite",
+        ),
+    ] {
+        assert_eq!(b.set(name, x), fmi2Error, "{name}");
+        let msg = b.last_error();
+        assert!(
+            msg.starts_with("fmi2SetReal: ") && msg.contains(what),
+            "{msg}"
+        );
+    }
+    assert_eq!(b.all_bits(), before);
+    // Bus + load not positive definite: the step refuses, with the reason, and changes
+    // nothing (the input stays set: it can be corrected).
+    for (name, x) in [("load.inertia[1]", -5000.0), ("load.inertia[4]", 6000.0)] {
+        let good = b.get(name);
+        assert_eq!(b.set(name, x), fmi2OK);
+        let set = b.all_bits();
+        assert_eq!(b.step(0.05, 0.01), fmi2Error, "{name}");
+        let msg = b.last_error();
+        assert!(
+            msg.starts_with("fmi2DoStep: ")
+                && msg.contains("not positive definite")
+                && msg.contains("load mass 300 kg"),
+            "{msg}"
+        );
+        assert_eq!(b.all_bits(), set, "{name}");
+        assert_eq!(b.set(name, good), fmi2OK);
+        assert_eq!(b.all_bits(), before);
+    }
+    assert_eq!(b.step(0.05, 0.01), fmi2OK, "still usable");
+    // At initialization: refused by fmi2ExitInitializationMode (and an output read).
+    let c = Bus::new(&[("load.inertia[2]", -2e4)], false);
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(fmi2_setup_experiment(c.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2_enter_initialization_mode(c.c), fmi2OK);
+        let vr = c.vr("alpha[1]");
+        let mut x = 0.0;
+        assert_eq!(fmi2_get_real(c.c, &vr, 1, &mut x), fmi2Error);
+        assert!(c.last_error().contains("not positive definite"));
+        assert_eq!(fmi2_exit_initialization_mode(c.c), fmi2Error);
+        let msg = c.last_error();
+        assert!(
+            msg.starts_with("fmi2ExitInitializationMode: ") && msg.contains("load"),
+            "{msg}"
+        );
+        assert_eq!(c.set("load.inertia[2]", 0.0), fmi2OK);
+        assert_eq!(fmi2_exit_initialization_mode(c.c), fmi2OK);
+    }
+}
+
+#[test]
+fn fmu_states_carry_the_load_inputs_and_the_held_load() {
+    let a = Bus::new(&borrow(&loaded(GENERAL)), true);
+    let drive = |b: &Bus, from: usize, n: usize| {
+        let mut bits = Vec::new();
+        for k in from..from + n {
+            let s = (k as f64 * 0.3).sin();
+            b.set3("load.com", [0.4, 0.3 + 0.1 * s, 2.5]);
+            assert_eq!(b.set("load.mass", 300.0 + 50.0 * s), fmi2OK);
+            let (fb, tb) = load_bias(&b.vec3("omega"));
+            b.set3("force", fb.into());
+            b.set3("torque", tb.into());
+            let t = k as f64 * 0.01;
+            assert_eq!(b.step(t, (k + 1) as f64 * 0.01 - t), fmi2OK);
+            bits.extend(b.all_bits());
+        }
+        bits
+    };
+    drive(&a, 0, 10);
+    let mut st: fmi2FMUstate = null_mut();
+    let mut size = 0usize;
+    // SAFETY: live instances; buffers sized as reported; states freed once.
+    unsafe {
+        assert_eq!(fmi2_get_fmu_state(a.c, &mut st), fmi2OK);
+        // The held load shows in alpha: a restored state must bring it back.
+        let saved = a.all_bits();
+        assert_eq!(fmi2_serialized_fmu_state_size(a.c, st, &mut size), fmi2OK);
+        let mut buf = vec![0 as fmi2Byte; size];
+        assert_eq!(
+            fmi2_serialize_fmu_state(a.c, st, buf.as_mut_ptr(), size),
+            fmi2OK
+        );
+        let expected = drive(&a, 10, 20);
+        assert_eq!(fmi2_set_fmu_state(a.c, st), fmi2OK);
+        assert_eq!(a.all_bits(), saved);
+        assert_eq!(drive(&a, 10, 20), expected);
+        let fresh = Bus::new(&[], false);
+        let mut st2: fmi2FMUstate = null_mut();
+        assert_eq!(
+            fmi2_de_serialize_fmu_state(fresh.c, buf.as_ptr(), size, &mut st2),
+            fmi2OK
+        );
+        assert_eq!(fmi2_set_fmu_state(fresh.c, st2), fmi2OK);
+        assert_eq!(fresh.all_bits(), saved);
+        assert_eq!(drive(&fresh, 10, 20), expected);
+        assert_eq!(fmi2_free_fmu_state(fresh.c, &mut st2), fmi2OK);
+        assert_eq!(fmi2_free_fmu_state(a.c, &mut st), fmi2OK);
+    }
+}
