@@ -177,3 +177,113 @@ def test_a_nan_input_is_an_error_and_changes_nothing(md, unzipdir):
     fmu.doStep(0.1, 0.1)
     fmu.terminate()
     fmu.freeInstance()
+
+
+# ---------------------------------------------------------------------------------------------
+# The rigid load of load.mass, load.com, load.inertia (the bus integrates it with itself).
+
+# One 6x6 Cholesky solve against the single body's 3x3 inverse: ~kappa * eps with the condition
+# number kappa ~ 4.5 of bus + load about the attachment point (tests/it/bus.rs), ~1e-15; 1e-14.
+LOAD_ROUNDING_TOL = 1e-14
+
+
+def _tensor(e):
+    xx, yy, zz, xy, yz, zx = e
+    return np.array([[xx, xy, zx], [xy, yy, yz], [zx, yz, zz]])
+
+
+def _elements(i):
+    return [i[0, 0], i[1, 1], i[2, 2], i[0, 1], i[1, 2], i[2, 0]]
+
+
+def _shift(m, c):
+    return m * (np.dot(c, c) * np.eye(3) - np.outer(c, c))
+
+
+# The bus: products of inertia, an off-axis attachment point; the load: 300 kg, centre of mass
+# (0.4, 0.3, 2.5) m from the attachment point, inertia about its centre of mass with products.
+BUS = {"mass": 750.0, "inertia": [700.0, 950.0, 620.0, 15.0, -9.0, 6.0], "attach": [0.2, -0.1, 1.1]}
+LOAD_M, LOAD_C = 300.0, np.array([0.4, 0.3, 2.5])
+LOAD_I = _tensor([400.0, 350.0, 500.0, -20.0, 30.0, 10.0]) + _shift(LOAD_M, LOAD_C)
+
+
+def _combined():
+    """The bus and the load as one rigid bus (parallel axes through the combined centre of mass)."""
+    m_b, r = BUS["mass"], -np.array(BUS["attach"])
+    m = m_b + LOAD_M
+    c = (m_b * r + LOAD_M * LOAD_C) / m
+    i = (_tensor(BUS["inertia"]) + _shift(m_b, r - c)
+         + (LOAD_I - _shift(LOAD_M, LOAD_C)) + _shift(LOAD_M, LOAD_C - c))
+    return {"mass": m, "inertia": _elements(i), "attach": list(-c)}
+
+
+def _slave(md, unzipdir, name, params, reals):
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=IDENT, instanceName=name)
+    fmu.instantiate()
+    values = {"mass": params["mass"]}
+    for g, n in [("inertia", 6), ("attach", 3)]:
+        values.update({f"{g}[{k + 1}]": params[g][k] for k in range(n)})
+    values.update(reals)
+    fmu.setReal([vr[k] for k in values], [float(x) for x in values.values()])
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    return fmu, vr
+
+
+def test_the_load_inputs_are_declared(md):
+    v = {x.name: x for x in md.modelVariables}
+    names = ["load.mass"] + [f"load.com[{i}]" for i in range(1, 4)] + [f"load.inertia[{i}]" for i in range(1, 7)]
+    for n in names:
+        assert v[n].causality == "input" and v[n].variability == "continuous" and float(v[n].start) == 0.0, n
+    assert v["load.mass"].unit == "kg" and float(v["load.mass"].min) == 0.0
+    assert v["load.com[1]"].unit == "m" and v["load.inertia[6]"].unit == "kg.m2"
+
+
+def test_a_rigid_load_moves_like_one_body_through_fmpy(md, unzipdir):
+    """At rest: alpha, accel of bus + load = those of the one combined bus (to rounding). Tumbling,
+    with the load's bias wrench fed at each communication point: the error against the combined
+    bus at t = 1 s is first order in h (halves from 10 ms to 5 ms)."""
+    ext_f, ext_t = np.array([10.0, -20.0, 5.0]), np.array([1.0, 2.0, -3.0])
+    load = {"load.mass": LOAD_M}
+    load.update({f"load.com[{k + 1}]": LOAD_C[k] for k in range(3)})
+    load.update({f"load.inertia[{k + 1}]": x for k, x in enumerate(_elements(LOAD_I))})
+    wrench = {f"force[{k + 1}]": ext_f[k] for k in range(3)}
+    wrench.update({f"torque[{k + 1}]": ext_t[k] for k in range(3)})
+    acc = [f"{g}[{k}]" for g in ("alpha", "accel") for k in range(1, 4)]
+    b, vr = _slave(md, unzipdir, "loaded", BUS, {**load, **wrench})
+    one, _ = _slave(md, unzipdir, "one", _combined(), wrench)
+    x, x1 = np.array(b.getReal([vr[n] for n in acc])), np.array(one.getReal([vr[n] for n in acc]))
+    for s in (slice(0, 3), slice(3, 6)):
+        assert np.linalg.norm(x[s] - x1[s]) <= LOAD_ROUNDING_TOL * np.linalg.norm(x1[s]), (x, x1)
+    # Not vacuous: the bus alone answers differently.
+    bare, _ = _slave(md, unzipdir, "bare", BUS, wrench)
+    assert np.linalg.norm(np.array(bare.getReal([vr[n] for n in acc[:3]])) - x1[:3]) > 0.1 * np.linalg.norm(x1[:3])
+    for f in (b, one, bare):
+        f.terminate()
+        f.freeInstance()
+
+    w0 = {f"omega_start[{k + 1}]": x for k, x in enumerate([0.2, -0.1, 0.3])}
+    omega = [vr[f"omega[{k}]"] for k in range(1, 4)]
+    errors = []
+    for n in (100, 200):
+        h = 1.0 / n
+        b, _ = _slave(md, unzipdir, "loaded", BUS, {**load, **w0})
+        one, _ = _slave(md, unzipdir, "one", _combined(), {**wrench, **w0})
+        for k in range(n):
+            w = np.array(b.getReal(omega))
+            bias_f = -LOAD_M * np.cross(w, np.cross(w, LOAD_C))
+            bias_t = -np.cross(w, LOAD_I @ w)
+            u = list(ext_f + bias_f) + list(ext_t + bias_t)
+            b.setReal([vr[f"{g}[{i}]"] for g in ("force", "torque") for i in range(1, 4)], u)
+            b.doStep(k * h, h)
+            one.doStep(k * h, h)
+        w, w1 = np.array(b.getReal(omega)), np.array(one.getReal(omega))
+        errors.append(np.linalg.norm(w - w1) / np.linalg.norm(w1))
+        for f in (b, one):
+            f.terminate()
+            f.freeInstance()
+    # First order: ratio 2 within +-15 % (the O(h^2) remainder); tests/it/fmi2_bus.rs has the table.
+    assert 1.7 <= errors[0] / errors[1] <= 2.3, errors
+    assert errors[1] < 1e-4, errors
