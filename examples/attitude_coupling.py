@@ -24,10 +24,11 @@ Drive of the hoop (`--drive`):
 
 The master steps both FMUs with FMU2Slave at a fixed communication step (`--step`, 10 ms), by
 one of five schemes (`--scheme`):
-- `effector-jacobi` (default): effector wiring, both FMUs step from the other's outputs at t
-  (what fmpy's SSP runner and fmucontainer's default mode do);
-- `effector-gauss-seidel`: effector wiring, the hoop steps first from the bus's outputs at t, the
-  bus then with the hoop's outputs at t + h held (fmucontainer's sequential mode);
+- `effector-gauss-seidel` (default): effector wiring, the hoop steps first from the bus's
+  outputs at t, the bus then with the hoop's outputs at t + h held (fmucontainer's sequential
+  mode);
+- `effector-jacobi`: effector wiring, both FMUs step from the other's outputs at t (what fmpy's
+  SSP runner and fmucontainer's default mode do);
 - `interface-jacobian`: full wiring; at each communication point the master solves the linear
   part of the coupling through the base accelerations (the hoop's rigid inertia riding on the
   bus: an algebraic loop) for consistent inputs, then steps both FMUs from t (InterfaceJacobian);
@@ -134,7 +135,7 @@ SCHEMES = {
     "gauss-seidel": ("full", "gauss-seidel"),
     "jacobi": ("full", "jacobi"),
 }
-DEFAULT_SCHEME = "effector-jacobi"
+DEFAULT_SCHEME = "effector-gauss-seidel"
 
 
 def wiring_ports(wiring):

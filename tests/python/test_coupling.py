@@ -369,8 +369,8 @@ def test_free_floating_total_angular_momentum_stays_zero_at_first_order(drive, s
     by its spring, the first 40 s, theta 10° -> 64°, before the fast final approach and the latch
     at 54 s); g = 0; no external load; at rest at t = 0: total angular and linear momentum stay 0
     up to the explicit coupling's O(h), i.e. the worst |H_total| halves with the communication
-    step. The master's default scheme (effector wiring, Jacobi: the bus integrates the hoop's
-    rigid inertia; plain full-wrench coupling diverges past theta ~ 70°)."""
+    step. The master's default scheme (effector wiring, Gauss-Seidel: the bus integrates the
+    hoop's rigid inertia; plain full-wrench coupling diverges past theta ~ 70°)."""
     rows = []
     for h in MOMENTUM_STEPS:
         res = ac.run_coupled(drive, h=h, stop=stop)
@@ -413,10 +413,10 @@ def worst_alpha(res):
 LIGHT_BUS = {"mass": 50.0, "inertia[1]": 20.0, "inertia[2]": 20.0, "inertia[3]": 15.0}
 LIGHT_STOP = 3.0
 # The effector run's worst |H_total| against the largest relative angular momentum of the hoop
-# (the momentum being exchanged), i.e. the O(h) coupling error over these 3 s. Measured (with
-# the bus's RK4 substeps, 10 ms): 3.4e-3 (spring), 2.0e-2 (cycloidal: the profile starts from
-# rest, so the exchanged momentum is small and the first steps' O(h) weighs more); the bounds
-# leave a factor of about 3.
+# (the momentum being exchanged), i.e. the O(h) coupling error over these 3 s. Measured at
+# 10 ms: effector-jacobi 3.4e-3 (spring), 2.0e-2 (cycloidal: the profile starts from rest, so
+# the exchanged momentum is small and the first steps' O(h) weighs more); effector-gauss-seidel
+# 5.8e-5 and 6.6e-3. The bounds leave a factor of about 3 over the larger.
 LIGHT_H_REL_TOL = {"spring": 1e-2, "cycloidal": 6e-2}
 
 
@@ -429,25 +429,27 @@ def test_full_wrench_jacobi_diverges_on_a_light_bus_and_the_effector_wiring_does
     finite, the out-of-plane channels at rounding level, total angular momentum conserved to the
     coupling's O(h)."""
     full = {s: worst_alpha(run_or_diverge(drive, h=0.01, stop=LIGHT_STOP, scheme=s, bus_params=LIGHT_BUS)) for s in ("jacobi", "gauss-seidel")}
-    eff = ac.run_coupled(drive, h=0.01, stop=LIGHT_STOP, scheme="effector-jacobi", bus_params=LIGHT_BUS)
-    alpha = ac.col(eff, "bus", "alpha", 3)
-    _, h_tot = ac.total_momentum(eff)
-    h_mech = np.linalg.norm(ac.col(eff, "hoop", "angularMomentum", 3), axis=1).max()
-    rel = np.linalg.norm(h_tot, axis=1).max() / h_mech
     print(f"\n{drive} on a light bus, {LIGHT_STOP:g} s at 10 ms: max |bus alpha| full-wrench jacobi {full['jacobi']:.3e}, "
-          f"gauss-seidel {full['gauss-seidel']:.3e}; effector-jacobi {np.abs(alpha).max():.3e} rad/s² "
-          f"(out of plane {np.abs(alpha[:, [0, 2]]).max():.1e}), max |H_total| / max |h_mech| {rel:.2e}")
+          f"gauss-seidel {full['gauss-seidel']:.3e} rad/s²")
     assert full["jacobi"] > 1.0 and full["gauss-seidel"] > 1.0  # rad/s²: diverged
-    assert np.isfinite(alpha).all() and np.abs(alpha).max() < 1e-2  # the deployment's own
-    assert np.abs(alpha[:, [0, 2]]).max() < 1e-12 * max(1.0, np.abs(alpha).max())  # rounding
-    assert rel <= LIGHT_H_REL_TOL[drive]
+    for scheme in ("effector-jacobi", "effector-gauss-seidel"):
+        eff = ac.run_coupled(drive, h=0.01, stop=LIGHT_STOP, scheme=scheme, bus_params=LIGHT_BUS)
+        alpha = ac.col(eff, "bus", "alpha", 3)
+        _, h_tot = ac.total_momentum(eff)
+        h_mech = np.linalg.norm(ac.col(eff, "hoop", "angularMomentum", 3), axis=1).max()
+        rel = np.linalg.norm(h_tot, axis=1).max() / h_mech
+        print(f"  {scheme}: max |bus alpha| {np.abs(alpha).max():.3e} rad/s² (out of plane {np.abs(alpha[:, [0, 2]]).max():.1e}), "
+              f"max |H_total| / max |h_mech| {rel:.2e}")
+        assert np.isfinite(alpha).all() and np.abs(alpha).max() < 1e-2  # the deployment's own
+        assert np.abs(alpha[:, [0, 2]]).max() < 1e-12 * max(1.0, np.abs(alpha).max())  # rounding
+        assert rel <= LIGHT_H_REL_TOL[drive]
 
 
 def test_plain_explicit_coupling_diverges_past_the_added_mass_limit_and_the_default_scheme_does_not():
     """README's warning: with the default bus, plain Gauss-Seidel coupling of the spring
     deployment diverges once the hoop is past theta ~ 70° (the out-of-plane channels, started by
     rounding, grow by ~1.2 per step and end in a non-finite input); the default scheme (effector
-    wiring, Jacobi) keeps them at rounding level over the same time."""
+    wiring, Gauss-Seidel) keeps them at rounding level over the same time."""
     worst = worst_alpha(run_or_diverge("spring", h=0.01, stop=44.0, scheme="gauss-seidel"))
     ok = ac.run_coupled("spring", h=0.01, stop=44.0)
     alpha = ac.col(ok, "bus", "alpha", 3)
@@ -472,10 +474,13 @@ COMPARED = {
     "bus.omega": vec("bus.omega", 3),
     "hoop.base.biasTorque": vec("hoop.base.biasTorque", 3),
 }
-# The same scheme and inputs in another host: only the rounding of fmpy's time sum (t += h,
-# where the master takes k h) differs, which moves the torque-driven hoop's communication points
-# by ~1e-14 s ... 1e-12 s (the sum's rounding grows with the number of steps).
-SAME_SCHEME_TOL = 1e-9
+# The same scheme and inputs in another host: fmucontainer reproduces the master bit for bit;
+# simulate_ssp differs only by the rounding of its time sum (t += h, where the master takes k h),
+# which moves the torque-driven hoop's communication points by up to ~1e-12 s over 12 000 steps.
+# Measured over the 120 s: 7.8e-14 of the scale (angle), 1.8e-12 (attitude), 1.3e-11 (rate),
+# 5.1e-11 (bias torque: its peak, 83 N·m in the last 10 ms before the latch, where it changes
+# fastest). 5e-10 leaves a factor of 10 over the largest.
+SAME_SCHEME_TOL = 5e-10
 
 
 def compare_groups(label, got_of, runs):
