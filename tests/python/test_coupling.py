@@ -363,21 +363,23 @@ def test_total_momentum_formula_is_the_direct_sum_over_moving_bodies_on_a_moving
 # --- free-floating bus + hoop: momentum ---------------------------------------------------------
 
 
+@pytest.mark.parametrize("scheme", ["effector-gauss-seidel", "effector-jacobi"])
 @pytest.mark.parametrize("drive, stop", [("cycloidal", 120.0), ("spring", 40.0)])
-def test_free_floating_total_angular_momentum_stays_zero_at_first_order(drive, stop):
+def test_free_floating_total_angular_momentum_stays_zero_at_first_order(drive, stop, scheme):
     """Bus + hoop (motion-driven by the cycloidal profile, rest to rest in 120 s; or torque-driven
     by its spring, the first 40 s, theta 10° -> 64°, before the fast final approach and the latch
     at 54 s); g = 0; no external load; at rest at t = 0: total angular and linear momentum stay 0
     up to the explicit coupling's O(h), i.e. the worst |H_total| halves with the communication
-    step. The master's default scheme (effector wiring, Gauss-Seidel: the bus integrates the
-    hoop's rigid inertia; plain full-wrench coupling diverges past theta ~ 70°)."""
+    step. Both effector schemes (the default, Gauss-Seidel, and Jacobi, what the SSP runner
+    does: the bus integrates the hoop's rigid inertia; plain full-wrench coupling diverges past
+    theta ~ 70°)."""
     rows = []
     for h in MOMENTUM_STEPS:
-        res = ac.run_coupled(drive, h=h, stop=stop)
+        res = ac.run_coupled(drive, h=h, stop=stop, scheme=scheme)
         p_tot, h_tot = ac.total_momentum(res)
         h_mech = np.linalg.norm(ac.col(res, "hoop", "angularMomentum", 3), axis=1).max()
         rows.append((h, np.linalg.norm(h_tot, axis=1).max(), np.linalg.norm(p_tot, axis=1).max(), h_mech, math.degrees(ac.attitude_angle(res)[-1])))
-    print(f"\nfree-floating bus + hoop ({drive}), {ac.DEFAULT_SCHEME} scheme, {stop:g} s:")
+    print(f"\nfree-floating bus + hoop ({drive}), {scheme} scheme, {stop:g} s:")
     print(f"{'h (ms)':>7} {'max|H_total| (N m s)':>21} {'ratio':>6} {'order':>6} {'max|P_total| (N s)':>19} {'ratio':>6} {'max|h_mech|':>12} {'attitude (deg)':>15}")
     for k, (h, eh, ep, hm, att) in enumerate(rows):
         if k:
