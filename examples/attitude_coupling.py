@@ -52,13 +52,15 @@ m, c, I_O, p, h (mass, com, inertia, momentum, angularMomentum, all in B, about 
 Both stay 0 for the free-floating system up to the co-simulation's O(h) error (halving with h:
 tests/python/test_coupling.py prints the table). The spring deployment's last half second, where
 the hoop's chord rates grow like 1/sqrt(phi − theta) and the wrench changes within a step, adds an
-O(h) error that is far larger (about 0.8 N·m·s at 10 ms, 0.4 at 5 ms), and the latch's impulse is
-not in the instantaneous base wrench the bus receives; so after the latch H_total is not 0 and
-the bus keeps a small rate. The summary prints |H_total| before, at and after the latch.
+O(h) error that is far larger (0.74 N·m·s at 10 ms, 0.36 at 5 ms, default scheme), and the
+latch's impulse is not in the bias wrench the bus receives: H_total jumps by the momentum of the
+hoop's relative motion (0.22 N·m·s at 10 ms, 0.14 as h -> 0: tests/python/latch_coupling.py), so
+after the latch H_total is not 0 and the bus keeps a small rate. The summary prints |H_total|
+before, at and after the latch.
 
 Writes into `--out` (default out/coupling/): attitude_coupling_<drive>.csv, .png (bus attitude,
-rate, interface torque, momentum), and the same system as attitude_coupling.ssp (run by
-`fmpy.ssp.simulation.simulate_ssp`) and attitude_coupling.json (fmucontainer's description).
+rate, interface torque, momentum), and the spring system (effector wiring) as
+attitude_coupling.ssp (run by `fmpy.ssp.simulation.simulate_ssp`).
 Run after `cargo xtask fmu`:
 
     .venv/bin/python examples/attitude_coupling.py [--drive spring|cycloidal] [--out DIR]
