@@ -352,7 +352,8 @@ fn torque(c: &mut Criterion) {
 }
 
 /// SpacecraftBus.fmu: `fmi2SetReal` of the 6 inputs + `fmi2DoStep` + `fmi2GetReal` of the 32
-/// outputs, at h = 1 ms (one RK4 substep) and h = 10 ms (ten).
+/// outputs, at h = 1 ms (one RK4 substep) and h = 10 ms (ten); then with a rigid load (the
+/// 10 `load.*` inputs set too, nonzero: the 6×6 combined solve at every RK4 stage).
 fn bus(c: &mut Criterion) {
     use screwfmu::variables::bus::BusTable;
     let id = screwfmu::variables::bus::MODEL_IDENTIFIER;
@@ -378,13 +379,22 @@ fn bus(c: &mut Criterion) {
     .iter()
     .map(|n| table.by_name(n).unwrap().vr)
     .collect();
+    // force, torque, load.mass, load.com[1..3], load.inertia[1..6]: the input vector's order.
+    let all_inputs: Vec<u32> = table
+        .vars
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.vr)
+        .collect();
+    assert_eq!(all_inputs.len(), 16);
+    assert_eq!(all_inputs[..6], inputs[..]);
     let omega0 = [
         table.by_name("omega_start[1]").unwrap().vr,
         table.by_name("omega_start[3]").unwrap().vr,
     ];
     let mut out = vec![0.0; outs.len()];
     let mut g = c.benchmark_group("SpacecraftBus");
-    for h in [1e-3, 1e-2] {
+    for (h, with_load) in [(1e-3, false), (1e-2, false), (1e-3, true), (1e-2, true)] {
         // SAFETY: the FMI calling sequence with valid arguments; the instance is freed.
         unsafe {
             let comp = (f.inst)(
@@ -405,26 +415,55 @@ fn bus(c: &mut Criterion) {
             assert_eq!((f.enter)(comp), fmi2OK);
             assert_eq!((f.exit)(comp), fmi2OK);
             let mut k: u64 = 0;
-            g.bench_function(
+            let label = if with_load {
+                format!(
+                    "set 16 inputs (rigid load) + fmi2DoStep(h = {} ms) + get {} outputs",
+                    h * 1e3,
+                    outs.len()
+                )
+            } else {
                 format!(
                     "set 6 inputs + fmi2DoStep(h = {} ms) + get {} outputs",
                     h * 1e3,
                     outs.len()
-                ),
-                |b| {
-                    b.iter(|| {
-                        let t = k as f64 * h;
-                        let s = (0.3 * t).sin();
-                        let load = [10.0 * s, 2.0, -s, 0.5, s, 0.1];
+                )
+            };
+            g.bench_function(label, |b| {
+                b.iter(|| {
+                    let t = k as f64 * h;
+                    let s = (0.3 * t).sin();
+                    // A hoop-like rigid load: 60 kg, 1.5 m out, its mass properties
+                    // changing a little every step (as a deploying mechanism's do).
+                    let load = [
+                        10.0 * s,
+                        2.0,
+                        -s,
+                        0.5,
+                        s,
+                        0.1,
+                        60.0,
+                        0.1,
+                        0.0,
+                        1.5 + 0.01 * s,
+                        200.0 + s,
+                        210.0,
+                        40.0,
+                        0.0,
+                        1.0,
+                        -9.0,
+                    ];
+                    if with_load {
+                        (f.set)(comp, all_inputs.as_ptr(), 16, load.as_ptr());
+                    } else {
                         (f.set)(comp, inputs.as_ptr(), 6, load.as_ptr());
-                        let st = (f.step)(comp, t, (k + 1) as f64 * h - t, 1);
-                        assert_eq!(st, fmi2OK);
-                        (f.get)(comp, outs.as_ptr(), outs.len(), out.as_mut_ptr());
-                        k += 1;
-                        std::hint::black_box(out[3])
-                    })
-                },
-            );
+                    }
+                    let st = (f.step)(comp, t, (k + 1) as f64 * h - t, 1);
+                    assert_eq!(st, fmi2OK);
+                    (f.get)(comp, outs.as_ptr(), outs.len(), out.as_mut_ptr());
+                    k += 1;
+                    std::hint::black_box(out[3])
+                })
+            });
             (f.free)(comp);
         }
     }

@@ -298,6 +298,28 @@ pub fn bus_index_html(table: &screwfmu::variables::bus::BusTable) -> String {
     );
     let _ = writeln!(
         h,
+        "<h2>A rigid load integrated with the bus</h2><p>With <code>load.mass</code>, \
+         <code>load.com</code>, <code>load.inertia</code> not all 0 (the mass, the centre of \
+         mass from the attachment point O and the inertia about O of a mechanism, in B, held \
+         over the step) the bus solves at every RK4 stage (M<sub>bus,O</sub> + \
+         M<sub>L,O</sub>) [α; a<sub>O</sub>] = [τ; F] − b<sub>bus</sub>(ω), with \
+         M<sub>O</sub> = [[I<sub>O</sub>, m [c]×], [−m [c]×, m E]] the spatial inertia about O \
+         and b<sub>bus</sub> = [ω × I<sub>O</sub> ω; m ω × (ω × c)] the bus's velocity terms \
+         (c = −attach); the 6×6 matrix is factored once per step (Cholesky). \
+         <code>force</code>, <code>torque</code> are then the rest of the mechanism's wrench: \
+         wire them from its <code>base.biasForce</code>, <code>base.biasTorque</code> and \
+         <code>load.*</code> from its <code>mass</code>, <code>com</code>, \
+         <code>inertia</code> (the state-effector wiring, stable under any explicit master). \
+         With <code>load.*</code> = 0 (the default) wire <code>base.force</code>, \
+         <code>base.torque</code>: the bus is then exactly the plain one. A negative \
+         <code>load.mass</code> is refused by <code>fmi2SetReal</code>; a load that makes bus \
+         + load not positive definite is an <code>fmi2Error</code> of the step (or of \
+         <code>fmi2ExitInitializationMode</code>) that changes nothing. \
+         <code>momentum</code>, <code>angularMomentum</code>, <code>kineticEnergy</code> stay \
+         the bus's own.</p>"
+    );
+    let _ = writeln!(
+        h,
         "<p>Default experiment: t = {t0} … {t1} s, step {dt} s (at rest with the default \
          inputs).</p>"
     );
