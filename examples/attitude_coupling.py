@@ -10,7 +10,7 @@ Two wirings (all in the base frame B, which is the bus body frame at its attachm
     hoop mass, com[1..3], inertia[1..6]              -> bus load.mass, load.com[1..3], load.inertia[1..6]
     bus omega[1..3], alpha[1..3], accel[1..3]        -> hoop base.omega[1..3], base.alpha[1..3], base.accel[1..3]
 
-- "full" (SPEC §4's plain wiring): the whole wrench, the bus alone:
+- "wrench" (SPEC §4's plain wiring): the whole wrench, the bus alone:
 
     hoop base.force[1..3], base.torque[1..3]  ->  bus force[1..3], torque[1..3]
     bus omega[1..3], alpha[1..3], accel[1..3] ->  hoop base.omega[1..3], base.alpha[1..3], base.accel[1..3]
@@ -29,10 +29,10 @@ one of five schemes (`--scheme`):
   mode);
 - `effector-jacobi`: effector wiring, both FMUs step from the other's outputs at t (what fmpy's
   SSP runner and fmucontainer's default mode do);
-- `interface-jacobian`: full wiring; at each communication point the master solves the linear
+- `interface-jacobian`: wrench wiring; at each communication point the master solves the linear
   part of the coupling through the base accelerations (the hoop's rigid inertia riding on the
   bus: an algebraic loop) for consistent inputs, then steps both FMUs from t (InterfaceJacobian);
-- `jacobi`, `gauss-seidel`: full wiring, plain explicit coupling as above. They diverge at the
+- `jacobi`, `gauss-seidel`: wrench wiring, plain explicit coupling as above. They diverge at the
   default bus once the hoop is past theta ~ 70° (its inertia about the rim node OB_0 then
   exceeds the bus's: the loop's gain is above 1), and on a light bus at once; they are here to
   show that.
@@ -127,15 +127,15 @@ BUS_OUT = (
 
 
 # scheme -> (wiring, order): "effector" passes the hoop's bias wrench and rigid mass properties
-# to the bus (which integrates that inertia with its own), "full" the whole wrench; "jacobi": both
+# to the bus (which integrates that inertia with its own), "wrench" the whole wrench; "jacobi": both
 # FMUs step from the other's outputs at t, "gauss-seidel": the hoop first, the bus then with the
-# hoop's outputs at t + h; "interface-jacobian": full wrench, the loop solved by the master.
+# hoop's outputs at t + h; "interface-jacobian": wrench wiring, the loop solved by the master.
 SCHEMES = {
     "effector-jacobi": ("effector", "jacobi"),
     "effector-gauss-seidel": ("effector", "gauss-seidel"),
-    "interface-jacobian": ("full", "interface-jacobian"),
-    "gauss-seidel": ("full", "gauss-seidel"),
-    "jacobi": ("full", "jacobi"),
+    "interface-jacobian": ("wrench", "interface-jacobian"),
+    "gauss-seidel": ("wrench", "gauss-seidel"),
+    "jacobi": ("wrench", "jacobi"),
 }
 DEFAULT_SCHEME = "effector-gauss-seidel"
 
@@ -414,13 +414,13 @@ def attitude_angle(res):
 
 def coupled_system(drive="spring", hoop_fmu=HOOP_FMU, bus_fmu=BUS_FMU, hoop_params=None, wiring="effector"):
     """The same system for an SSP file / an fmucontainer: every coupling input connected, by the
-    `wiring` of a scheme ("effector" or "full"); the torque-driven hoop only (see cosim_files:
+    `wiring` of a scheme ("effector" or "wrench"); the torque-driven hoop only (see cosim_files:
     fmpy's SSP runner feeds 0.0 to every connected input at the first step, and a motion-driven
     hoop refuses angle_in = 0)."""
     if drive != "spring":
         raise ValueError("the SSP / container system is the torque-driven (spring) one")
-    if wiring not in ("effector", "full"):
-        raise ValueError(f"wiring must be effector or full, not {wiring!r}")
+    if wiring not in ("effector", "wrench"):
+        raise ValueError(f"wiring must be effector or wrench, not {wiring!r}")
     params = {("hoop", "driveMode"): 1}
     for k, v in {**SPRING, **(hoop_params or {})}.items():
         params[("hoop", k)] = float(v)

@@ -371,7 +371,7 @@ def test_free_floating_total_angular_momentum_stays_zero_at_first_order(drive, s
     at 54 s); g = 0; no external load; at rest at t = 0: total angular and linear momentum stay 0
     up to the explicit coupling's O(h), i.e. the worst |H_total| halves with the communication
     step. Both effector schemes (the default, Gauss-Seidel, and Jacobi, what the SSP runner
-    does: the bus integrates the hoop's rigid inertia; plain full-wrench coupling diverges past
+    does: the bus integrates the hoop's rigid inertia; plain wrench-wiring coupling diverges past
     theta ~ 70°)."""
     rows = []
     for h in MOMENTUM_STEPS:
@@ -411,7 +411,7 @@ def worst_alpha(res):
 # A light bus (50 kg, inertia diag(20, 20, 15) kg·m² about its centre of mass, the hoop 1 m
 # above it): the hoop's rigid inertia about the attachment point already at its start (60 kg,
 # I_zz 29 kg·m² about OB_0 at theta = 10°) is above the bus's (15 kg·m² about z), so the plain
-# full-wrench loop's gain is above 1 from the first step. 3 s at 10 ms.
+# wrench-wiring loop's gain is above 1 from the first step. 3 s at 10 ms.
 LIGHT_BUS = {"mass": 50.0, "inertia[1]": 20.0, "inertia[2]": 20.0, "inertia[3]": 15.0}
 LIGHT_STOP = 3.0
 # The effector run's worst |H_total| against the largest relative angular momentum of the hoop
@@ -423,15 +423,15 @@ LIGHT_H_REL_TOL = {"spring": 1e-2, "cycloidal": 6e-2}
 
 
 @pytest.mark.parametrize("drive", ["spring", "cycloidal"])
-def test_full_wrench_jacobi_diverges_on_a_light_bus_and_the_effector_wiring_does_not(drive):
-    """Plain full-wrench Jacobi (and Gauss-Seidel) coupling on the light bus: the base
+def test_wrench_wiring_jacobi_diverges_on_a_light_bus_and_the_effector_wiring_does_not(drive):
+    """Plain wrench-wiring Jacobi (and Gauss-Seidel) coupling on the light bus: the base
     accelerations and the wrench feed each other with a gain above 1 and blow up within the 3 s
     (a NaN reaches an input, or |alpha| grows past 1 rad/s²). The effector wiring (the bus
     integrates the hoop's rigid inertia, the hoop's bias wrench is the rest) over the same run:
     finite, the out-of-plane channels at rounding level, total angular momentum conserved to the
     coupling's O(h)."""
     full = {s: worst_alpha(run_or_diverge(drive, h=0.01, stop=LIGHT_STOP, scheme=s, bus_params=LIGHT_BUS)) for s in ("jacobi", "gauss-seidel")}
-    print(f"\n{drive} on a light bus, {LIGHT_STOP:g} s at 10 ms: max |bus alpha| full-wrench jacobi {full['jacobi']:.3e}, "
+    print(f"\n{drive} on a light bus, {LIGHT_STOP:g} s at 10 ms: max |bus alpha| wrench-wiring jacobi {full['jacobi']:.3e}, "
           f"gauss-seidel {full['gauss-seidel']:.3e} rad/s²")
     assert full["jacobi"] > 1.0 and full["gauss-seidel"] > 1.0  # rad/s²: diverged
     for scheme in ("effector-jacobi", "effector-gauss-seidel"):
@@ -455,7 +455,7 @@ def test_plain_explicit_coupling_diverges_past_the_added_mass_limit_and_the_defa
     worst = worst_alpha(run_or_diverge("spring", h=0.01, stop=44.0, scheme="gauss-seidel"))
     ok = ac.run_coupled("spring", h=0.01, stop=44.0)
     alpha = ac.col(ok, "bus", "alpha", 3)
-    print(f"\nspring, 44 s at 10 ms: full-wrench Gauss-Seidel max |bus alpha| {worst:.3e}; {ac.DEFAULT_SCHEME} "
+    print(f"\nspring, 44 s at 10 ms: wrench-wiring Gauss-Seidel max |bus alpha| {worst:.3e}; {ac.DEFAULT_SCHEME} "
           f"{np.abs(alpha).max():.3e} rad/s² (out of plane: {np.abs(alpha[:, [0, 2]]).max():.1e})")
     assert worst > 1.0  # rad/s²: diverged (the deployment's own is ~1e-4)
     assert np.abs(alpha).max() < 1e-3 and np.abs(alpha[:, [0, 2]]).max() < 1e-9
