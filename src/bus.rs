@@ -328,22 +328,32 @@ impl Bus {
         load: &BusLoad,
         dynamics: &Dynamics,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        let p = &self.params;
         match dynamics {
-            Dynamics::Plain => (self.alpha(w, load), load.force / p.mass),
-            Dynamics::Combined(chol) => {
-                let r = -p.attach;
-                let wwr = w.cross(&w.cross(&r));
-                let b_rot = r.cross(&(wwr * p.mass)) + w.cross(&(p.inertia * w));
-                let b_lin = wwr * p.mass;
-                let t = load.torque - b_rot;
-                let f = load.force - b_lin;
-                let x = chol.solve(&Vector6::new(t.x, t.y, t.z, f.x, f.y, f.z));
-                let alpha = Vector3::new(x[0], x[1], x[2]);
-                let a_o = Vector3::new(x[3], x[4], x[5]);
-                (alpha, a_o + alpha.cross(&r) + wwr)
-            }
+            Dynamics::Plain => (self.alpha(w, load), load.force / self.params.mass),
+            Dynamics::Combined(chol) => self.combined_accelerations(w, load, chol),
         }
+    }
+
+    /// `(α, a_c)` from the combined equations about O (module docs), `chol` the factor of
+    /// bus + load's spatial inertia about O.
+    #[inline(always)]
+    fn combined_accelerations(
+        &self,
+        w: &Vector3<f64>,
+        load: &BusLoad,
+        chol: &Cholesky<f64, U6>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let p = &self.params;
+        let r = -p.attach;
+        let wwr = w.cross(&w.cross(&r));
+        let b_rot = r.cross(&(wwr * p.mass)) + w.cross(&(p.inertia * w));
+        let b_lin = wwr * p.mass;
+        let t = load.torque - b_rot;
+        let f = load.force - b_lin;
+        let x = chol.solve(&Vector6::new(t.x, t.y, t.z, f.x, f.y, f.z));
+        let alpha = Vector3::new(x[0], x[1], x[2]);
+        let a_o = Vector3::new(x[3], x[4], x[5]);
+        (alpha, a_o + alpha.cross(&r) + wwr)
     }
 
     /// Angular acceleration α (rad/s², B) and the attachment point's acceleration `a_O`
@@ -476,59 +486,75 @@ impl Bus {
         let d = self.dynamics(rigid)?;
         let n = (n as u64).max(1);
         let dt = h / n as f64;
-        let t0 = s.t;
-        let mut x = *s;
-        for k in 0..n {
-            x = self.rk4(&x, load, &d, dt);
-            x.t = t0 + (k + 1) as f64 * dt;
-        }
-        x.t = t0 + h;
+        // One loop per kind of equations, each with its own (inlined) right-hand side.
+        let x = match &d {
+            Dynamics::Plain => self.substeps(s, n, dt, h, |w| {
+                self.accelerations(w, load, &Dynamics::Plain)
+            }),
+            Dynamics::Combined(chol) => {
+                self.substeps(s, n, dt, h, |w| self.combined_accelerations(w, load, chol))
+            }
+        };
         *s = x;
         Ok(())
     }
 
-    /// Time derivative of (position, velocity, quaternion, omega).
-    fn deriv(
+    /// `n` RK4 substeps of `dt` from `s`, ending at `s.t + h`, with `(α, a_c)` from `acc`.
+    fn substeps(
         &self,
+        s: &BusState,
+        n: u64,
+        dt: f64,
+        h: f64,
+        acc: impl Fn(&Vector3<f64>) -> (Vector3<f64>, Vector3<f64>),
+    ) -> BusState {
+        let t0 = s.t;
+        let mut x = *s;
+        for k in 0..n {
+            x = Self::rk4(&x, &acc, dt);
+            x.t = t0 + (k + 1) as f64 * dt;
+        }
+        x.t = t0 + h;
+        x
+    }
+
+    /// Time derivative of (position, velocity, quaternion, omega).
+    #[inline(always)]
+    fn deriv(
         q: &Quaternion<f64>,
         v: &Vector3<f64>,
         w: &Vector3<f64>,
-        load: &BusLoad,
-        d: &Dynamics,
+        acc: &impl Fn(&Vector3<f64>) -> (Vector3<f64>, Vector3<f64>),
     ) -> (Vector3<f64>, Vector3<f64>, Quaternion<f64>, Vector3<f64>) {
         let rot = UnitQuaternion::new_normalize(*q);
         // Plain: (I⁻¹ (τ_c − ω × I ω), F / m), the arithmetic of the bus without a load.
-        let (alpha, a_c) = self.accelerations(w, load, d);
+        let (alpha, a_c) = acc(w);
         let acc = rot * a_c;
         let qdot = q * Quaternion::from_parts(0.0, *w) * 0.5;
         (*v, acc, qdot, alpha)
     }
 
-    fn rk4(&self, s: &BusState, load: &BusLoad, d: &Dynamics, h: f64) -> BusState {
+    fn rk4(
+        s: &BusState,
+        acc: &impl Fn(&Vector3<f64>) -> (Vector3<f64>, Vector3<f64>),
+        h: f64,
+    ) -> BusState {
         let q0 = *s.attitude.quaternion();
         let (r0, v0, w0) = (s.position, s.velocity, s.omega);
-        let k1 = self.deriv(&q0, &v0, &w0, load, d);
-        let k2 = self.deriv(
+        let k1 = Self::deriv(&q0, &v0, &w0, acc);
+        let k2 = Self::deriv(
             &(q0 + k1.2 * (h / 2.0)),
             &(v0 + k1.1 * (h / 2.0)),
             &(w0 + k1.3 * (h / 2.0)),
-            load,
-            d,
+            acc,
         );
-        let k3 = self.deriv(
+        let k3 = Self::deriv(
             &(q0 + k2.2 * (h / 2.0)),
             &(v0 + k2.1 * (h / 2.0)),
             &(w0 + k2.3 * (h / 2.0)),
-            load,
-            d,
+            acc,
         );
-        let k4 = self.deriv(
-            &(q0 + k3.2 * h),
-            &(v0 + k3.1 * h),
-            &(w0 + k3.3 * h),
-            load,
-            d,
-        );
+        let k4 = Self::deriv(&(q0 + k3.2 * h), &(v0 + k3.1 * h), &(w0 + k3.3 * h), acc);
         let c = h / 6.0;
         BusState {
             t: s.t + h,
