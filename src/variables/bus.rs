@@ -715,6 +715,47 @@ mod tests {
     }
 
     #[test]
+    fn the_input_indices_match_the_groups_and_the_load_tensor_is_symmetric() {
+        let t = BusTable::new();
+        let at = |name: &str| match t.by_name(name).unwrap().role {
+            BusRole::Input(k) => k,
+            r => panic!("{name}: {r:?}"),
+        };
+        assert_eq!(at("force[1]"), input::FORCE);
+        assert_eq!(at("torque[1]"), input::TORQUE);
+        assert_eq!(at("load.mass"), input::LOAD_MASS);
+        assert_eq!(at("load.com[1]"), input::LOAD_COM);
+        assert_eq!(at("load.inertia[1]"), input::LOAD_INERTIA);
+        assert_eq!(at("load.inertia[6]"), INPUT_COUNT - 1);
+        assert_eq!(t.by_name("load.mass").unwrap().min, Some(0.0));
+        let mut x = [0.0; INPUT_COUNT];
+        for (k, v) in x.iter_mut().enumerate() {
+            *v = k as f64 + 1.0;
+        }
+        let l = load_inertia(&x);
+        assert_eq!(l.mass, 7.0);
+        assert_eq!(l.com, Vector3::new(8.0, 9.0, 10.0));
+        // I_xx, I_yy, I_zz, I_xy, I_yz, I_zx = 11 … 16.
+        assert_eq!(
+            l.inertia,
+            Matrix3::new(11.0, 14.0, 16.0, 14.0, 12.0, 15.0, 16.0, 15.0, 13.0)
+        );
+        let f = load(&x);
+        assert_eq!(
+            (f.force, f.torque),
+            (Vector3::new(1.0, 2.0, 3.0), Vector3::new(4.0, 5.0, 6.0))
+        );
+        // Every input starts at 0: no load by default.
+        let mut start = [f64::NAN; INPUT_COUNT];
+        for v in &t.vars {
+            if let BusRole::Input(k) = v.role {
+                start[k] = v.start.unwrap();
+            }
+        }
+        assert!(load_inertia(&start).is_zero());
+    }
+
+    #[test]
     fn the_contract_names_and_defaults_are_there() {
         let t = BusTable::new();
         let start = |n: &str| t.by_name(n).and_then(|v| v.start);
