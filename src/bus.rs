@@ -272,10 +272,10 @@ impl Bus {
             return Ok(Dynamics::Plain);
         }
         let bad = |m: String| Err(BusError::LoadInertia(m));
-        let all = std::iter::once(&rigid.mass)
+        let mut all = std::iter::once(&rigid.mass)
             .chain(rigid.com.iter())
             .chain(rigid.inertia.iter());
-        if all.into_iter().any(|x| !x.is_finite()) {
+        if all.any(|x| !x.is_finite()) {
             return bad("mass, centre of mass and inertia must be finite".into());
         }
         if rigid.mass < 0.0 {
@@ -488,11 +488,11 @@ impl Bus {
         let dt = h / n as f64;
         // One loop per kind of equations, each with its own (inlined) right-hand side.
         let x = match &d {
-            Dynamics::Plain => self.substeps(s, n, dt, h, |w| {
+            Dynamics::Plain => Self::substeps(s, n, dt, h, |w| {
                 self.accelerations(w, load, &Dynamics::Plain)
             }),
             Dynamics::Combined(chol) => {
-                self.substeps(s, n, dt, h, |w| self.combined_accelerations(w, load, chol))
+                Self::substeps(s, n, dt, h, |w| self.combined_accelerations(w, load, chol))
             }
         };
         *s = x;
@@ -501,7 +501,6 @@ impl Bus {
 
     /// `n` RK4 substeps of `dt` from `s`, ending at `s.t + h`, with `(α, a_c)` from `acc`.
     fn substeps(
-        &self,
         s: &BusState,
         n: u64,
         dt: f64,

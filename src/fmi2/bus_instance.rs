@@ -218,7 +218,7 @@ impl Unit for BusInstance {
         let p = busvars::bus_params(&self.v.params);
         let msg = format!(
             "initialized at t = {} s: mass {} kg, principal inertia diag {:?} kg.m2, attach \
-             {:?} m, omega {:?} rad/s",
+             {:?} m, omega {:?} rad/s, load mass {} kg",
             self.v.start_time,
             p.mass,
             [p.inertia.m11, p.inertia.m22, p.inertia.m33],
@@ -228,6 +228,7 @@ impl Unit for BusInstance {
                 self.v.motion.omega.y,
                 self.v.motion.omega.z
             ],
+            self.v.held_inertia.mass,
         );
         self.push_log(super::common::Category::Events, msg);
         Ok(Fmi2Res::Ok)
