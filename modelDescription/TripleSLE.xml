@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TripleSLE" guid="{2ba340c7-e555-12c2-6230-5e4a3fe8cc2b}" description="Triple scissor-like-element deployable unit (Sun et al. 2014), motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TripleSLE" guid="{ceedbad1-10d6-c0f0-58cc-72b51f3188af}" description="Triple scissor-like-element deployable unit (Sun et al. 2014), motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TripleSLE" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -32,9 +32,6 @@
     <Unit name="kg.m2/s">
       <BaseUnit kg="1" m="2" s="-1"/>
     </Unit>
-    <Unit name="kg/m">
-      <BaseUnit kg="1" m="-1"/>
-    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
       <DisplayUnit name="mm" factor="1000.0"/>
@@ -56,9 +53,6 @@
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
       <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
-    </Unit>
-    <Unit name="s">
-      <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>

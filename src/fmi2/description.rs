@@ -47,15 +47,13 @@ pub struct Header<'a> {
     pub max_output_derivative_order: u32,
 }
 
-/// A variable table that [`render`] can describe: header, units, variables (value reference
+/// A variable table that [`render`] can describe: header, variables (value reference
 /// = index), the model structure.
 pub trait Describe {
     /// What a variable is inside an instance of the unit (its get/set dispatch).
     type Role;
     /// Model identifier, description, default experiment, capabilities.
     fn header(&self) -> Header<'_>;
-    /// `<UnitDefinitions>`: every unit the variables use (more is allowed).
-    fn units(&self) -> &[UnitDef];
     /// The variables; `variables()[k].vr == k`.
     fn variables(&self) -> &[Variable<Self::Role>];
     /// `<InitialUnknowns>`: 0-based index of each output with the 0-based indices of the
@@ -83,9 +81,6 @@ impl Describe for VariableTable {
             max_output_derivative_order: 2,
         }
     }
-    fn units(&self) -> &[UnitDef] {
-        &UNITS
-    }
     fn variables(&self) -> &[Variable<Self::Role>] {
         &self.vars
     }
@@ -107,9 +102,6 @@ impl Describe for BusTable {
             // No fmi2GetRealOutputDerivatives: alpha and accel are outputs themselves.
             max_output_derivative_order: 0,
         }
-    }
-    fn units(&self) -> &[UnitDef] {
-        &busvars::UNITS
     }
     fn variables(&self) -> &[Variable<Self::Role>] {
         &self.vars
@@ -225,7 +217,9 @@ fn render_with_guid<T: Describe + ?Sized>(table: &T, guid: &str) -> String {
         m.max_output_derivative_order
     );
     let _ = writeln!(x, "  <UnitDefinitions>");
-    for u in table.units() {
+    // The units the variables use, from the one unit table.
+    let used = |u: &&UnitDef| table.variables().iter().any(|v| v.unit == Some(u.name));
+    for u in UNITS.iter().filter(used) {
         let _ = writeln!(x, r#"    <Unit name="{}">"#, esc(u.name));
         let mut base = String::new();
         for (name, e) in ["kg", "m", "s", "rad"].iter().zip(u.exponents) {

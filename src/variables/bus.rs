@@ -31,7 +31,7 @@
 //! assert_eq!(t.by_name("attach.velocity[3]").and_then(|v| v.unit), Some("m/s"));
 //! ```
 
-use super::{Causality, Initial, UnitDef, VarType, Variability, Variable};
+use super::{Causality, Initial, VarType, Variability, Variable};
 use crate::bus::{BusLoad, BusParams, BusState, LoadInertia};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
@@ -46,70 +46,6 @@ pub const DESCRIPTION: &str = "Rigid spacecraft bus with quaternion attitude (RK
 
 /// Default experiment: start, stop, step (s).
 pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 10.0, 0.01);
-
-/// The units the bus's variables use (kg, m, s, rad exponents; display units).
-pub const UNITS: [UnitDef; 12] = [
-    UnitDef {
-        name: "J",
-        exponents: [1, 2, -2, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "N",
-        exponents: [1, 1, -2, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "N.m",
-        exponents: [1, 2, -2, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "N.m.s",
-        exponents: [1, 2, -1, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "kg",
-        exponents: [1, 0, 0, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "kg.m/s",
-        exponents: [1, 1, -1, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "kg.m2",
-        exponents: [1, 2, 0, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "m",
-        exponents: [0, 1, 0, 0],
-        display: &[("mm", 1000.0)],
-    },
-    UnitDef {
-        name: "m/s",
-        exponents: [0, 1, -1, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "m/s2",
-        exponents: [0, 1, -2, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "rad/s",
-        exponents: [0, 0, -1, 1],
-        display: &[("deg/s", super::DEG_PER_RAD)],
-    },
-    UnitDef {
-        name: "rad/s2",
-        exponents: [0, 0, -2, 1],
-        display: &[("deg/s2", super::DEG_PER_RAD)],
-    },
-];
 
 /// An output quantity of the bus (see [`OUTPUTS`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -685,7 +621,10 @@ mod tests {
             let req = start_required(v.causality, v.variability, v.initial).unwrap();
             assert_eq!(v.start.is_some(), req, "{}", v.name);
             if let Some(u) = v.unit {
-                let def = UNITS.iter().find(|d| d.name == u).unwrap();
+                let def = crate::variables::UNITS
+                    .iter()
+                    .find(|d| d.name == u)
+                    .unwrap();
                 if let Some(d) = v.display_unit {
                     assert!(def.display.iter().any(|(n, _)| *n == d));
                 }
