@@ -31,6 +31,20 @@ def read_inputs(path):
     return sig
 
 
+def complete_inputs(sig, md):
+    """The signal with every other input of the model held at its start value (the default
+    scenarios drive only some inputs; fmpy warns about each one it is not given)."""
+    extra = [v for v in md.modelVariables if v.causality == "input" and v.name not in sig.dtype.names]
+    if not extra:
+        return sig
+    full = np.zeros(len(sig), dtype=sig.dtype.descr + [(v.name, np.float64) for v in extra])
+    for name in sig.dtype.names:
+        full[name] = sig[name]
+    for v in extra:
+        full[v.name] = float(v.start) if v.start is not None else 0.0
+    return full
+
+
 def plot_bus(res, sig, ident, out):
     """The spacecraft bus: inputs, angular velocity, attachment point."""
     fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
@@ -63,7 +77,7 @@ def main():
     for fmu in args.fmus:
         md = read_model_description(fmu)
         ident = md.coSimulation.modelIdentifier
-        sig = read_inputs(os.path.join(args.out, f"{ident}_inputs.csv"))
+        sig = complete_inputs(read_inputs(os.path.join(args.out, f"{ident}_inputs.csv")), md)
         outputs = [v.name for v in md.modelVariables if v.causality == "output"]
         res = simulate_fmu(fmu, fmi_type="CoSimulation", input=sig, output=outputs)
         csv_path = os.path.join(args.out, f"{ident}.csv")
