@@ -147,7 +147,7 @@ impl MechanismKind {
                         "Height between the bottom and the top hubs, 2 l cos(beta)",
                     ),
                 ],
-                measure: |p, _| sle3::triangle(p),
+                measure: sle3::triangle,
             },
             MechanismKind::DoubleHoop { n } => {
                 let p = DoubleHoopParams {
@@ -234,7 +234,7 @@ pub struct Mechanism {
     /// The two deployment measures (SPEC §4 outputs): name and description.
     pub measures: [(&'static str, &'static str); 2],
     /// Computes the deployment measures (m) from a placement of the mechanism.
-    pub measure: fn(&Placement, usize) -> (f64, f64),
+    pub measure: fn(&Placement) -> (f64, f64),
 }
 
 impl Mechanism {
@@ -1061,8 +1061,7 @@ pub struct Simulation {
     data: Data,
     mobility: MobilityReport,
     evaluator: Evaluator,
-    measure: fn(&Placement, usize) -> (f64, f64),
-    sides: usize,
+    measure: fn(&Placement) -> (f64, f64),
 }
 
 impl Simulation {
@@ -1083,17 +1082,12 @@ impl Simulation {
         }
         let mobility = kinematics::mobility(&model, &data, q0);
         data.q = f64::NAN;
-        let sides = match mech.kind {
-            MechanismKind::DoubleHoop { n } => n as usize,
-            MechanismKind::TripleSle => 3,
-        };
         let mut sim = Self {
             model,
             data,
             mobility,
             evaluator,
             measure: mech.measure,
-            sides,
         };
         // Leave the workspace at q0 when it is regular; a singular q0 is reported when a motion
         // state there is evaluated.
@@ -1202,7 +1196,7 @@ impl Simulation {
             ];
             chunk.copy_from_slice(&values);
         }
-        let measures = (self.measure)(&data.placement, self.sides);
+        let measures = (self.measure)(&data.placement);
         tail.copy_from_slice(&coupling_block(&sums, base, measures));
         Ok(())
     }

@@ -435,13 +435,14 @@ impl Geometry for HoopGeometry {
     }
 }
 
-/// The deployment measures of SPEC §2 from a placement of the full hoop with `sides` sides
-/// (metres): the aperture diameter `2 R_out` of the circle through the outer node centres (from
-/// the chord `OB0 → OB1`, of length `2 R_out sin(π/N)`), and the height `2 L cos(θ/2)` between
-/// the outer top and bottom nodes (`OT0` above `OB0`).
-pub fn aperture(placement: &Placement, sides: usize) -> (f64, f64) {
+/// The deployment measures of SPEC §2 from a placement of the full hoop (metres; N is its
+/// number of bodies over the 18 of a sector): the aperture diameter `2 R_out` of the circle
+/// through the outer node centres (from the chord `OB0 → OB1`, of length `2 R_out sin(π/N)`),
+/// and the height `2 L cos(θ/2)` between the outer top and bottom nodes (`OT0` above `OB0`).
+pub fn aperture(placement: &Placement) -> (f64, f64) {
     let at = |k: usize| placement.poses[k].translation.vector;
     let (ob0, ot0, ob1) = (at(3), at(2), at(BODIES_PER_SECTOR + 3));
+    let sides = placement.poses.len() / BODIES_PER_SECTOR;
     let alpha = std::f64::consts::PI / sides as f64;
     let diameter = (ob1 - ob0).norm() / alpha.sin();
     (diameter, ot0.z - ob0.z)
