@@ -1,0 +1,228 @@
+//! A mechanism described **assembled at one drive angle** (SPEC §5): bodies with their mass
+//! properties and revolute joints with their axes, all in the world frame of that one
+//! configuration. This is the engine's side of a mechanism file (`crate::mechanisms::file`
+//! reads one into an [`Assembly`]) and what `screwfmu describe` writes a built-in mechanism as
+//! ([`Assembly::from_model`]).
+//!
+//! # Conventions (SPEC §5)
+//! - The world frame W is fixed to the fixed body; it is the base frame B of SPEC §4.
+//! - Every body's frame in the described configuration has its origin at the body's centre of
+//!   mass and the world's axes; `inertia` is about the centre of mass, world axes, with the tensor
+//!   elements' own signs (a 3×3 symmetric positive semi-definite matrix).
+//! - A joint's second body (`child`) turns relative to its first (`parent`) positively about
+//!   `axis` (a unit vector); `point` is any point on the axis.
+//! - The drive angle is `drive_angle` plus the rotation of the drive joint from the described
+//!   configuration; `(min, max)` is the open interval of admissible drive angles.
+//!
+//! [`build`] turns an assembly into the engine's [`Model`], placed at other drive angles by
+//! loop closure.
+
+use crate::graph::{Body, BodyId, Joint, JointId};
+use crate::model::{BuildError, Data, DriveRange, Geometry, Model, Placement};
+use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
+
+/// One body of an [`Assembly`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct AssemblyBody {
+    /// Name, unique in the assembly.
+    pub name: String,
+    /// Mass (kg); 0 for the fixed body.
+    pub mass: f64,
+    /// Centre of mass (m), world frame, described configuration.
+    pub com: Point3<f64>,
+    /// Inertia tensor (kg·m²) about the centre of mass, world axes, described configuration.
+    pub inertia: Matrix3<f64>,
+}
+
+/// One revolute joint of an [`Assembly`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct AssemblyJoint {
+    /// Name, unique in the assembly.
+    pub name: String,
+    /// The body the joint's rotation is measured from.
+    pub parent: BodyId,
+    /// The body that turns, positively about `axis`, relative to `parent`.
+    pub child: BodyId,
+    /// A point on the axis (m), world frame, described configuration.
+    pub point: Point3<f64>,
+    /// Unit direction of the axis, world frame, described configuration.
+    pub axis: Unit<Vector3<f64>>,
+}
+
+/// A mechanism assembled at one drive angle (see the module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Assembly {
+    /// Name (an FMU's `modelIdentifier`).
+    pub name: String,
+    /// Bodies, by [`BodyId`].
+    pub bodies: Vec<AssemblyBody>,
+    /// Revolute joints, by [`JointId`].
+    pub joints: Vec<AssemblyJoint>,
+    /// The fixed body (the base of SPEC §4).
+    pub fixed: BodyId,
+    /// The driven joint.
+    pub drive: JointId,
+    /// Drive angle (rad) of the described configuration.
+    pub drive_angle: f64,
+    /// Admissible drive angles (rad): the open interval `(min, max)`.
+    pub min: f64,
+    /// See `min`.
+    pub max: f64,
+    /// Gravity (m/s²), world frame.
+    pub gravity: Vector3<f64>,
+}
+
+impl Assembly {
+    /// A model's configuration at drive angle `q` written as an assembly: the body poses, mass
+    /// properties and joint axes of `data` (which must be at `q`: see
+    /// [`crate::kinematics::update`]), with the admissible range `(min, max)`.
+    pub fn from_model(model: &Model, data: &Data, min: f64, max: f64) -> Self {
+        let bodies = model
+            .bodies
+            .iter()
+            .enumerate()
+            .map(|(k, b)| {
+                let pose = &data.placement.poses[k];
+                let r = pose.rotation.to_rotation_matrix().into_inner();
+                AssemblyBody {
+                    name: b.name.clone(),
+                    mass: b.mass,
+                    com: pose.translation.vector.into(),
+                    inertia: r * b.inertia_b * r.transpose(),
+                }
+            })
+            .collect();
+        let joints = model
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(k, j)| {
+                let jp = &data.placement.joints[k];
+                AssemblyJoint {
+                    name: j.name.clone(),
+                    parent: j.parent,
+                    child: j.child,
+                    point: jp.point,
+                    axis: jp.axis,
+                }
+            })
+            .collect();
+        Self {
+            name: model.name.clone(),
+            bodies,
+            joints,
+            fixed: model.fixed,
+            drive: model.drive,
+            drive_angle: data.q,
+            min,
+            max,
+            gravity: model.gravity,
+        }
+    }
+
+    /// A characteristic length (m) of the assembly: the largest distance of a joint point or a
+    /// centre of mass from the origin (1 m if everything is at the origin). The engine scales
+    /// the linear rows of the constraint matrix by it.
+    pub fn length_scale(&self) -> f64 {
+        let d = self
+            .joints
+            .iter()
+            .map(|j| j.point.coords.norm())
+            .chain(self.bodies.iter().map(|b| b.com.coords.norm()))
+            .fold(0.0, f64::max);
+        if d > 0.0 && d.is_finite() { d } else { 1.0 }
+    }
+}
+
+/// The placement of an assembly in its described configuration: every body frame at its centre
+/// of mass with the world's axes, every joint axis as described.
+pub fn reference_placement(a: &Assembly) -> Placement {
+    Placement {
+        poses: a
+            .bodies
+            .iter()
+            .map(|b| {
+                Isometry3::from_parts(Translation3::from(b.com.coords), UnitQuaternion::identity())
+            })
+            .collect(),
+        joints: a
+            .joints
+            .iter()
+            .map(|j| crate::model::JointPlacement {
+                axis: j.axis,
+                point: j.point,
+            })
+            .collect(),
+    }
+}
+
+/// Builds the engine's model of an assembly. The body frames are those of
+/// [`reference_placement`].
+///
+/// NOTE: interim geometry: only the described configuration is placed exactly; every other
+/// drive angle also gets the described configuration. The loop-closure solver replaces it.
+pub fn build(a: &Assembly) -> Result<Model, BuildError> {
+    let bodies = a
+        .bodies
+        .iter()
+        .map(|b| Body {
+            name: b.name.clone(),
+            mass: b.mass,
+            inertia_b: b.inertia,
+        })
+        .collect();
+    let joints = a
+        .joints
+        .iter()
+        .map(|j| Joint {
+            name: j.name.clone(),
+            parent: j.parent,
+            child: j.child,
+        })
+        .collect();
+    Model::new(
+        a.name.clone(),
+        bodies,
+        joints,
+        a.fixed,
+        a.drive,
+        a.gravity,
+        DriveRange {
+            min: a.min,
+            max: a.max,
+            max_included: false,
+            symbol: "q",
+        },
+        a.length_scale(),
+        Box::new(ReferenceOnly(reference_placement(a))),
+    )
+}
+
+/// The interim geometry of [`build`].
+#[derive(Debug)]
+struct ReferenceOnly(Placement);
+
+impl Geometry for ReferenceOnly {
+    fn place(&self, _q: f64, out: &mut Placement) {
+        out.clone_from(&self.0);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics;
+    use crate::mechanisms::sle3;
+
+    #[test]
+    fn the_triple_sle_as_an_assembly_has_the_built_in_mobility_at_its_configuration() {
+        let m = sle3::build(&sle3::TripleSleParams::default()).unwrap();
+        let mut d = Data::new(&m);
+        kinematics::update(&m, &mut d, 0.4).unwrap();
+        let a = Assembly::from_model(&m, &d, 0.0, std::f64::consts::FRAC_PI_2);
+        let fm = build(&a).unwrap();
+        let fd = Data::new(&fm);
+        let r = kinematics::mobility(&fm, &fd, 0.4);
+        assert_eq!((r.rank, r.dof), (14, 1));
+    }
+}
