@@ -1,9 +1,10 @@
 //! The xtask (`cargo xtask …`, alias in `.cargo/config.toml`):
 //!
-//! - `cargo xtask fmu [--hoop-n N]`: release-builds each FMU's binary (one `--target-dir` per
-//!   FMU, `SCREWFMU_MODEL=<modelIdentifier>` at compile time) and zips it deterministically with
-//!   its `modelDescription.xml` (rendered from the rlib: the same string as the committed file)
-//!   and `documentation/index.html` into `target/fmu/<modelIdentifier>.fmu`.
+//! - `cargo xtask fmu [--hoop-n N]`: release-builds the one FMU binary (it serves every model,
+//!   choosing by the `resources/model.toml` of the FMU it sits in) and zips it deterministically
+//!   into each FMU with its `modelDescription.xml` (rendered from the rlib: the same string as the
+//!   committed file), `resources/model.toml` and `documentation/index.html`, into
+//!   `target/fmu/<modelIdentifier>.fmu`.
 //! - `cargo xtask run`: the README's main job: the FMUs, the CLI's default deployments into
 //!   `out/`, each FMU's default experiment through fmpy into `out/fmu/` (CSV and SVG plots), and
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
@@ -89,12 +90,11 @@ fn mechanisms(o: &FmuOptions) -> Vec<Mechanism> {
 }
 
 /// Every FMU to package with these options: the mechanisms and the spacecraft bus.
-fn units(o: &FmuOptions) -> Vec<Table> {
+fn units(o: &FmuOptions) -> Vec<Served> {
     mechanisms(o)
         .into_iter()
         .map(|m| Served::Mechanism(Box::new(m)))
         .chain([Served::Bus])
-        .map(Served::table)
         .collect()
 }
 
@@ -128,35 +128,13 @@ fn run(cmd: &mut Command, what: &str) -> Res<()> {
 fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
     let out_dir = root().join("target/fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let so = build_binary()?;
+    let binary = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
     let mut fmus = Vec::new();
-    for table in units(o) {
+    for served in units(o) {
+        let model_file = served.model_file();
+        let table = served.table();
         let id = table.model_identifier();
-        let target_dir = root().join("target/fmu-build").join(id);
-        println!(
-            "xtask: building {id} (release, --target-dir {})",
-            target_dir.display()
-        );
-        run(
-            cargo()
-                .args([
-                    "build",
-                    "--release",
-                    "--lib",
-                    "-p",
-                    "screwfmu",
-                    "--target-dir",
-                ])
-                .arg(&target_dir)
-                .env("SCREWFMU_MODEL", id)
-                .env(
-                    "SCREWFMU_HOOP_N",
-                    hoop_n(&table).map(|n| n.to_string()).unwrap_or_default(),
-                )
-                .env("CARGO_ENCODED_RUSTFLAGS", reproducible_rustflags()),
-            &format!("cargo build of {id}"),
-        )?;
-        let so = target_dir.join("release/libscrewfmu.so");
-        let binary = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
         let xml = table.render();
         let committed = root().join("modelDescription").join(format!("{id}.xml"));
         let default_options = hoop_n(&table).is_none_or(|n| n == DEFAULT_HOOP_SIDES);
@@ -175,8 +153,13 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
         };
         let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
             ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
-            (format!("binaries/linux64/{id}.so"), binary, 0o755),
+            (format!("binaries/linux64/{id}.so"), binary.clone(), 0o755),
             ("documentation/index.html".into(), html.into_bytes(), 0o644),
+            (
+                format!("resources/{}", screwfmu::fmi2::unit::MODEL_FILE),
+                model_file.into_bytes(),
+                0o644,
+            ),
         ];
         entries.sort_by(|a, b| a.0.cmp(&b.0));
         let path = out_dir.join(format!("{id}.fmu"));
@@ -186,6 +169,31 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
         fmus.push(path);
     }
     Ok(fmus)
+}
+
+/// Release-builds the one binary every FMU carries (it serves the model its FMU's
+/// `resources/model.toml` names) and returns the path of the shared library.
+fn build_binary() -> Res<PathBuf> {
+    let target_dir = root().join("target/fmu-build");
+    println!(
+        "xtask: building the FMU binary (release, --target-dir {})",
+        target_dir.display()
+    );
+    run(
+        cargo()
+            .args([
+                "build",
+                "--release",
+                "--lib",
+                "-p",
+                "screwfmu",
+                "--target-dir",
+            ])
+            .arg(&target_dir)
+            .env("CARGO_ENCODED_RUSTFLAGS", reproducible_rustflags()),
+        "cargo build of the FMU binary",
+    )?;
+    Ok(target_dir.join("release/libscrewfmu.so"))
 }
 
 /// The caller's rustflags plus path remapping, so that the binary (its panic locations and debug

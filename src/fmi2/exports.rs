@@ -96,8 +96,13 @@ fn instantiate(
     let Some(guid) = guid else {
         return fail("fmuGUID is NULL".into());
     };
+    let resource_dir = resource.as_deref().and_then(super::common::parse_file_uri);
+    let served = match super::unit::Served::from_resources(resource_dir.as_deref()) {
+        Ok(s) => s,
+        Err(e) => return fail(format!("cannot read the FMU's resources: {e}")),
+    };
     let mut known = Vec::new();
-    for m in super::served() {
+    for m in served {
         let table = m.table();
         let g = table.guid();
         if g == guid {

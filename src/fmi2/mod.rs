@@ -13,14 +13,14 @@
 //!   [`crate::variables`] (pure).
 //!
 //! # Which model a binary is
-//! `fmi2Instantiate` accepts the GUID of every model in [`served`]: all of
-//! [`crate::sim::MechanismKind::ALL`] and the spacecraft bus for an ordinary build (the rlib the
-//! tests use can instantiate any model without rebuilding), or only the one whose
-//! `modelIdentifier` was
-//! given in the environment variable `SCREWFMU_MODEL` at compile time, which is how the
-//! packager builds each FMU's binary (one `--target-dir` per FMU; `SCREWFMU_HOOP_N` chooses
-//! the hoop's N). A binary never accepts a GUID other than those of the descriptions it was
-//! built with.
+//! One compiled binary per platform serves every FMU the packager makes: the packager copies it
+//! into each `.fmu` as `binaries/<platform>/<modelIdentifier>.<ext>` and writes
+//! `resources/model.toml` ([`unit::MODEL_FILE`]), which names the model the FMU is (and the
+//! double hoop's N). At `fmi2Instantiate` the binary reads that file from the resource location
+//! and accepts only that model's GUID (a hash of its rendered description), so an FMU's binary
+//! and description can never be out of step. Without a resource location, or without the file
+//! (the rlib the tests use), it accepts the GUID of any built-in model: the mechanisms of
+//! [`crate::sim::MechanismKind::ALL`] and the spacecraft bus.
 #![allow(unsafe_code)]
 
 pub mod bus_instance;
@@ -32,31 +32,3 @@ pub mod guard;
 pub mod instance;
 pub mod status;
 pub mod unit;
-
-use crate::sim::MechanismKind;
-use unit::Served;
-
-/// The model identifier this binary was built for, if the packager chose one.
-pub const BUILT_FOR: Option<&str> = option_env!("SCREWFMU_MODEL");
-
-/// N of the double hoop this binary was built for, if the packager chose one (default 12).
-pub const BUILT_FOR_HOOP_N: Option<&str> = option_env!("SCREWFMU_HOOP_N");
-
-/// The models this binary instantiates (see the module docs).
-pub fn served() -> Vec<Served> {
-    let with_n = |k: MechanismKind| match (k, BUILT_FOR_HOOP_N.and_then(|s| s.parse().ok())) {
-        (MechanismKind::DoubleHoop { .. }, Some(n)) => MechanismKind::DoubleHoop { n },
-        _ => k,
-    };
-    match BUILT_FOR {
-        Some(crate::variables::bus::MODEL_IDENTIFIER) => vec![Served::Bus],
-        Some(id) => MechanismKind::from_model_identifier(id)
-            .map(|k| vec![Served::Mechanism(Box::new(with_n(k).mechanism()))])
-            .unwrap_or_default(),
-        None => MechanismKind::ALL
-            .iter()
-            .map(|k| Served::Mechanism(Box::new(k.mechanism())))
-            .chain([Served::Bus])
-            .collect(),
-    }
-}

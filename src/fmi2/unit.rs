@@ -13,7 +13,7 @@ use super::common::{Category, Core, LogRecord, State};
 use super::description;
 use super::instance::{Instance, SavedState};
 use super::status::{Fmi2Error, Fmi2Res};
-use crate::sim::Mechanism;
+use crate::sim::{Mechanism, MechanismKind};
 use crate::variables::VariableTable;
 use crate::variables::bus::{self as busvars, BusTable};
 
@@ -204,7 +204,7 @@ impl Unit for Instance {
     }
 }
 
-/// A model a binary can serve (see [`super::served`]).
+/// A model a binary can serve (see [`Served::from_resources`]).
 #[derive(Clone, Debug)]
 pub enum Served {
     /// A mechanism.
@@ -213,7 +213,102 @@ pub enum Served {
     Bus,
 }
 
+/// The file in an FMU's `resources/` that names the model the FMU is (see [`super`]'s docs).
+pub const MODEL_FILE: &str = "model.toml";
+
+/// Largest [`MODEL_FILE`] read (bytes): the file is a few lines.
+const MODEL_FILE_MAX_BYTES: u64 = 64 * 1024;
+
+/// The contents of [`MODEL_FILE`].
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ModelFile {
+    /// The `modelIdentifier` of a built-in model.
+    model: String,
+    /// N of the double hoop.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    sides: Option<u32>,
+}
+
 impl Served {
+    /// Every built-in model with its default options: the mechanisms of
+    /// [`MechanismKind::ALL`] and the spacecraft bus.
+    pub fn all() -> Vec<Served> {
+        MechanismKind::ALL
+            .iter()
+            .map(|k| Served::Mechanism(Box::new(k.mechanism())))
+            .chain([Served::Bus])
+            .collect()
+    }
+
+    /// The models a binary serves for an FMU whose resource directory is `dir`: the one its
+    /// [`MODEL_FILE`] names, or every built-in model when there is no directory or no such file.
+    /// An unreadable or invalid file is an error (its message names the file).
+    pub fn from_resources(dir: Option<&std::path::Path>) -> Result<Vec<Served>, String> {
+        let Some(dir) = dir else {
+            return Ok(Self::all());
+        };
+        let path = dir.join(MODEL_FILE);
+        let file = match std::fs::File::open(&path) {
+            Ok(f) => f,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Self::all()),
+            Err(e) => return Err(format!("{}: {e}", path.display())),
+        };
+        let mut text = String::new();
+        std::io::Read::read_to_string(
+            &mut std::io::Read::take(file, MODEL_FILE_MAX_BYTES),
+            &mut text,
+        )
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+        let m: ModelFile =
+            toml::from_str(&text).map_err(|e| format!("{}: {}", path.display(), one_line(&e)))?;
+        let served = match (m.model.as_str(), m.sides) {
+            (busvars::MODEL_IDENTIFIER, None) => Served::Bus,
+            (id, sides) => {
+                let kind = MechanismKind::from_model_identifier(id).ok_or_else(|| {
+                    format!(
+                        "{}: model {id:?} is not a model of this binary",
+                        path.display()
+                    )
+                })?;
+                let kind = match (kind, sides) {
+                    (MechanismKind::DoubleHoop { .. }, Some(n)) => MechanismKind::DoubleHoop { n },
+                    (k, None) => k,
+                    (_, Some(_)) => {
+                        return Err(format!(
+                            "{}: sides is an option of the double hoop only",
+                            path.display()
+                        ));
+                    }
+                };
+                Served::Mechanism(Box::new(kind.mechanism()))
+            }
+        };
+        Ok(vec![served])
+    }
+
+    /// The text of the [`MODEL_FILE`] that makes a binary serve this model.
+    pub fn model_file(&self) -> String {
+        let m = match self {
+            Served::Bus => ModelFile {
+                model: busvars::MODEL_IDENTIFIER.into(),
+                sides: None,
+            },
+            Served::Mechanism(m) => ModelFile {
+                model: m.model_identifier.into(),
+                sides: match m.kind {
+                    MechanismKind::DoubleHoop { n } => Some(n),
+                    _ => None,
+                },
+            },
+        };
+        let body = toml::to_string(&m).unwrap_or_default();
+        format!(
+            "# Which model this FMU is: read by its binary at fmi2Instantiate, which then accepts \
+             only this model's GUID.\n{body}"
+        )
+    }
+
     /// Its variable table.
     pub fn table(self) -> Table {
         match self {
@@ -282,5 +377,42 @@ impl Table {
                 logging_on,
             )),
         }
+    }
+}
+
+/// A TOML error on one line.
+fn one_line(e: &toml::de::Error) -> String {
+    e.to_string()
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_model_file_names_one_model_and_reads_back() {
+        let dir = std::env::temp_dir().join(format!("screwfmu-model-file-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let hoop = Served::Mechanism(Box::new(MechanismKind::DoubleHoop { n: 7 }.mechanism()));
+        for s in [hoop, Served::Bus] {
+            std::fs::write(dir.join(MODEL_FILE), s.model_file()).unwrap();
+            let back = Served::from_resources(Some(&dir)).unwrap();
+            assert_eq!(back.len(), 1);
+            assert_eq!(back[0].clone().table().guid(), s.clone().table().guid());
+        }
+        std::fs::write(dir.join(MODEL_FILE), "model = \"Nope\"\n").unwrap();
+        let e = Served::from_resources(Some(&dir)).unwrap_err();
+        assert!(e.contains("\"Nope\" is not a model"), "{e}");
+        std::fs::write(dir.join(MODEL_FILE), "model = \"TripleSLE\"\nsides = 3\n").unwrap();
+        assert!(Served::from_resources(Some(&dir)).is_err());
+        std::fs::write(dir.join(MODEL_FILE), "model = 3").unwrap();
+        let e = Served::from_resources(Some(&dir)).unwrap_err();
+        assert!(!e.contains('\n'), "{e}");
+        std::fs::remove_file(dir.join(MODEL_FILE)).unwrap();
+        assert_eq!(Served::from_resources(Some(&dir)).unwrap().len(), 3);
+        let _ = std::fs::remove_dir_all(dir);
     }
 }

@@ -748,7 +748,7 @@ fn an_injected_panic_is_fatal_for_that_bus_instance_only() {
     assert_eq!(other.step(0.0, 0.01), fmi2OK);
 }
 
-/// The packaged binary: same results as the rlib, and it serves only the bus.
+/// The packaged binary: same results as the rlib, and with its resources it serves only the bus.
 #[test]
 fn packaged_bus_fmu_matches_the_rlib_and_serves_only_the_bus() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
@@ -823,12 +823,17 @@ fn packaged_bus_fmu_matches_the_rlib_and_serves_only_the_bus() {
         // Same arithmetic compiled in release instead of the test profile: only rounding.
         assert!(close(*a, *b, 1e-12), "{a} vs {b}");
     }
+    // With its resources (resources/model.toml names the bus) it refuses the mechanisms.
+    let uri = packaged_resources(&mut zip, &dir);
     for k in MechanismKind::ALL {
         let g = description::guid(&VariableTable::new(k.mechanism()));
-        assert!(instantiate(&api, &g, None).is_null(), "accepted {g}");
+        assert!(
+            instantiate_at(&api, &g, Some(&uri)).is_null(),
+            "accepted {g}"
+        );
     }
     drop(lib);
-    // The mechanism FMUs refuse the bus's GUID.
+    // The mechanism FMUs, with their resources, refuse the bus's GUID.
     for k in MechanismKind::ALL {
         let id = k.mechanism().model_identifier;
         let path = root.join(format!("target/fmu/{id}.fmu"));
@@ -846,7 +851,9 @@ fn packaged_bus_fmu_matches_the_rlib_and_serves_only_the_bus() {
         // SAFETY: as above.
         let lib = unsafe { libloading::Library::new(&so) }.unwrap();
         let api = Api::load(&lib).unwrap();
-        assert!(instantiate(&api, &guid(), None).is_null(), "{id}");
+        let mdir = dir.join(id);
+        let uri = packaged_resources(&mut z, &mdir);
+        assert!(instantiate_at(&api, &guid(), Some(&uri)).is_null(), "{id}");
     }
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -74,10 +74,26 @@ fn check(kind: MechanismKind) {
             );
         }
     }
-    // A packaged binary serves only its own model: the other mechanisms' GUIDs are refused.
+    // A packaged binary serves the model its resources/model.toml names: given the FMU's
+    // resource location, the other models' GUIDs are refused; without one it serves them all.
+    let uri = packaged_resources(&mut zip, &dir);
+    let own = instantiate_at(&api, &description::guid(&table), Some(&uri));
+    assert!(
+        !own.is_null(),
+        "{id} refused its own GUID with its resources"
+    );
+    // SAFETY: live instance, freed once.
+    unsafe { (api.free_instance)(own) };
     for other in MechanismKind::ALL.into_iter().filter(|k| *k != kind) {
         let g = description::guid(&VariableTable::new(other.mechanism()));
-        assert!(instantiate(&api, &g, None).is_null(), "{id} accepted {g}");
+        assert!(
+            instantiate_at(&api, &g, Some(&uri)).is_null(),
+            "{id} accepted {g} with its resources"
+        );
+        let c = instantiate_at(&api, &g, None);
+        assert!(!c.is_null(), "{id} refused {g} without resources");
+        // SAFETY: live instance, freed once.
+        unsafe { (api.free_instance)(c) };
     }
     drop(lib);
     let _ = std::fs::remove_dir_all(dir);

@@ -430,3 +430,44 @@ impl Drop for Fmu {
         unsafe { fmi2_free_instance(self.c) };
     }
 }
+
+/// `fmi2Instantiate` with a resource location (a `file:` URI), no callbacks.
+pub fn instantiate_at(api: &Api, guid: &str, resources: Option<&str>) -> fmi2Component {
+    let name = std::ffi::CString::new("packaged").unwrap();
+    let g = std::ffi::CString::new(guid).unwrap();
+    let r = resources.map(|r| std::ffi::CString::new(r).unwrap());
+    // SAFETY: valid strings for the duration of the call, NULL callbacks are allowed.
+    unsafe {
+        (api.instantiate)(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            g.as_ptr(),
+            r.as_ref().map_or(std::ptr::null(), |r| r.as_ptr()),
+            std::ptr::null(),
+            fmi2False,
+            fmi2False,
+        )
+    }
+}
+
+/// Extracts the `resources/` of a packaged FMU into `dir/resources` and returns its `file:` URI
+/// (the resource location an importer passes).
+pub fn packaged_resources(
+    zip: &mut zip::ZipArchive<std::fs::File>,
+    dir: &std::path::Path,
+) -> String {
+    use std::io::Read as _;
+    let resources = dir.join("resources");
+    std::fs::create_dir_all(&resources).unwrap();
+    let names: Vec<String> = zip
+        .file_names()
+        .filter_map(|n| n.ok().map(|n| n.into_owned()))
+        .filter(|n| n.starts_with("resources/") && !n.ends_with('/'))
+        .collect();
+    for n in names {
+        let mut bytes = Vec::new();
+        zip.by_name(&n).unwrap().read_to_end(&mut bytes).unwrap();
+        std::fs::write(dir.join(&n), bytes).unwrap();
+    }
+    format!("file://{}", resources.display())
+}
