@@ -111,8 +111,8 @@ fn bench(c: &mut Criterion) {
 
 fn bench_fmu(c: &mut Criterion, kind: MechanismKind, command: &dyn Fn(f64) -> [f64; 3]) {
     let mech = kind.mechanism();
-    let id = mech.model_identifier;
-    let (_lib, f, what) = load(id);
+    let id = mech.model_identifier.clone();
+    let (_lib, f, what) = load(&id);
     eprintln!("fmi2_step: {id}: using the {what}");
     let table = VariableTable::new(mech);
     let guid = CString::new(description::guid(&table)).unwrap();
@@ -259,7 +259,7 @@ fn torque(c: &mut Criterion) {
     use criterion::BatchSize;
     // The hoop: a preloaded damped spring from 10° at rest (as benches/forward.rs), latching at φ.
     let mech = MechanismKind::DoubleHoop { n: 12 }.mechanism();
-    let (_lib, f, what) = load(mech.model_identifier);
+    let (_lib, f, what) = load(&mech.model_identifier);
     eprintln!("fmi2_step torque: DoubleHoopTruss: using the {what}");
     let table = VariableTable::new(mech);
     let guid = CString::new(description::guid(&table)).unwrap();
@@ -304,7 +304,7 @@ fn torque(c: &mut Criterion) {
     }
     // The triple-SLE of issue 5: β0 = 0.3 rad at rest, constant 2 N·m, gravity on (default).
     let mech = MechanismKind::TripleSle.mechanism();
-    let (_lib2, f2, what) = load(mech.model_identifier);
+    let (_lib2, f2, what) = load(&mech.model_identifier);
     eprintln!("fmi2_step torque: TripleSLE: using the {what}");
     let table = VariableTable::new(mech);
     let guid = CString::new(description::guid(&table)).unwrap();

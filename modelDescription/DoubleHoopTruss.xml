@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleHoopTruss" guid="{d0f7c78c-1b36-925f-23c0-a92166203596}" description="Overconstrained scissors double-hoop truss deployable antenna mechanism, motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleHoopTruss" guid="{26a5df2c-b8bd-751d-5eb5-0dc68e77aa24}" description="Overconstrained scissors double-hoop truss deployable antenna mechanism, motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleHoopTruss" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -94,7 +94,7 @@
     <ScalarVariable name="g[2]" valueReference="8" description="Gravity, y component in the world frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="g[3]" valueReference="9" description="Gravity, z component in the world frame (in orbit: 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g[3]" valueReference="9" description="Gravity, z component in the world frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="angle_start" valueReference="10" description="Initial drive angle theta when driveMode = 1" causality="parameter" variability="fixed" initial="exact">

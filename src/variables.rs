@@ -33,7 +33,7 @@
 //! ```
 
 use crate::sim::{
-    BODY_QUANTITIES, BodyQuantity, COUPLING_QUANTITIES, ForwardParam, Mechanism, MechanismKind,
+    BODY_QUANTITIES, BodyQuantity, COUPLING_QUANTITIES, DeployedStop, ForwardParam, Mechanism,
     OutputLayout, ParamClass, STOP_LATCH, slot,
 };
 
@@ -353,20 +353,20 @@ impl VariableTable {
         );
         for (k, p) in mechanism.params.iter().enumerate() {
             push(
-                p.name.into(),
+                p.name.clone(),
                 VarType::Real,
                 C::Parameter,
                 V::Fixed,
                 Some(p.default),
                 Some(p.unit),
                 (p.min, p.max),
-                p.description.into(),
+                p.description.clone(),
                 Role::Param(k),
             );
         }
         let (s0, sd0, _) = (mechanism.scenario)(mechanism.start_time);
         let (qmin, qmax) = mechanism.drive_limits;
-        let sym = mechanism.drive_symbol;
+        let sym = mechanism.drive_symbol.clone();
         push(
             "angle_start".into(),
             VarType::Real,
@@ -391,14 +391,14 @@ impl VariableTable {
         );
         for p in mechanism.forward_params() {
             push(
-                p.name.into(),
+                p.name.clone(),
                 VarType::Real,
                 C::Parameter,
                 V::Fixed,
                 Some(p.default),
                 (!p.unit.is_empty()).then_some(p.unit),
                 (p.min, p.max),
-                p.description.into(),
+                p.description.clone(),
                 Role::Forward(p.param),
             );
         }
@@ -565,19 +565,23 @@ impl VariableTable {
             "Latched at the deployment stop (driveMode = 1, stopMode = 0); false otherwise".into(),
             Role::Deployed,
         );
-        let (impulse_unit, impulse_doc) = match mechanism.kind {
-            MechanismKind::TripleSle => (
+        let (impulse_unit, impulse_doc) = match &mechanism.stops.deployed {
+            DeployedStop::Setting { .. } => (
                 Some("N.m.s"),
-                "Generalized impulse of the last end-stop event (latch or rebound), m(beta) \
-                 times the jump of dbeta/dt (driveMode = 1); 0 before the first",
+                format!(
+                    "Generalized impulse of the last end-stop event (latch or rebound), m({sym}) \
+                     times the jump of d{sym}/dt (driveMode = 1); 0 before the first"
+                ),
             ),
-            MechanismKind::DoubleHoop { .. } => (
+            DeployedStop::Parameter { name } => (
                 None,
-                "Generalized impulse of the last end-stop event (latch or rebound) in the \
-                 integration coordinate sigma = sqrt(phi - theta): m_sigma times the jump of \
-                 dsigma/dt, m_sigma = 4 sigma^2 m(theta), unit N.m.s/sqrt(rad) (at theta = phi \
-                 the angle rate is 0 on both sides, so the impulse in theta is not defined); 0 \
-                 before the first",
+                format!(
+                    "Generalized impulse of the last end-stop event (latch or rebound) in the \
+                     integration coordinate sigma = sqrt({name} - {sym}): m_sigma times the jump \
+                     of dsigma/dt, m_sigma = 4 sigma^2 m({sym}), unit N.m.s/sqrt(rad) (at {sym} \
+                     = {name} the angle rate is 0 on both sides, so the impulse in {sym} is not \
+                     defined); 0 before the first"
+                ),
             ),
         };
         push(
@@ -588,7 +592,7 @@ impl VariableTable {
             None,
             impulse_unit,
             (None, None),
-            impulse_doc.into(),
+            impulse_doc,
             Role::LatchImpulse,
         );
         push(
@@ -620,6 +624,7 @@ impl VariableTable {
         );
         let layout = OutputLayout {
             bodies: mechanism.body_names.len(),
+            measures: mechanism.measures.len(),
         };
         for (b, body) in mechanism.body_names.iter().enumerate() {
             for (qi, q) in BODY_QUANTITIES.iter().enumerate() {
@@ -665,7 +670,8 @@ impl VariableTable {
                 );
             }
         }
-        for (i, (name, description)) in mechanism.measures.iter().enumerate() {
+        for (i, m) in mechanism.measures.iter().enumerate() {
+            let (name, description) = (m.name, m.description);
             push(
                 name.to_string(),
                 VarType::Real,
@@ -739,9 +745,9 @@ impl VariableTable {
         // Torque-driven mode: the knowns of the start state.
         let start_angle: Vec<usize> = role(Role::AngleStart).into_iter().collect();
         // The rate is zeroed when the start is latched at the deployment stop.
-        let deploy_stop: Vec<usize> = match self.mechanism.kind {
-            MechanismKind::TripleSle => role(Role::Forward(ForwardParam::BetaMax)),
-            MechanismKind::DoubleHoop { .. } => self.by_name("phi").map(|v| v.vr as usize),
+        let deploy_stop: Vec<usize> = match &self.mechanism.stops.deployed {
+            DeployedStop::Setting { .. } => role(Role::Forward(ForwardParam::AngleMax)),
+            DeployedStop::Parameter { name } => self.by_name(name).map(|v| v.vr as usize),
         }
         .into_iter()
         .chain(role(Role::StopMode))
@@ -1041,7 +1047,7 @@ mod tests {
                 assert!(t.by_name(name).is_some(), "{name}");
             }
             for p in &t.mechanism.params {
-                assert!(t.by_name(p.name).is_some(), "{}", p.name);
+                assert!(t.by_name(&p.name).is_some(), "{}", p.name);
             }
         }
     }

@@ -101,8 +101,8 @@ fn units(o: &FmuOptions) -> Vec<Served> {
 /// N of the hoop to build, or None for the other units.
 fn hoop_n(t: &Table) -> Option<u32> {
     match t {
-        Table::Mechanism(m) => match m.mechanism.kind {
-            MechanismKind::DoubleHoop { n } => Some(n),
+        Table::Mechanism(m) => match m.mechanism.kind() {
+            Some(MechanismKind::DoubleHoop { n }) => Some(n),
             _ => None,
         },
         Table::Bus(_) => None,

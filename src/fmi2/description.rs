@@ -75,8 +75,8 @@ impl Describe for VariableTable {
     fn header(&self) -> Header<'_> {
         let m = &self.mechanism;
         Header {
-            model_identifier: m.model_identifier,
-            description: m.description,
+            model_identifier: &m.model_identifier,
+            description: &m.description,
             default_experiment: (m.start_time, m.stop_time, m.step_size),
             max_output_derivative_order: 2,
         }

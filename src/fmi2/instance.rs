@@ -270,7 +270,7 @@ impl Instance {
         self.compute_initial()?;
         let rep = self.sim.as_ref().map(|s| s.mobility().clone());
         if let Some(r) = rep {
-            let sym = self.table.mechanism.drive_symbol;
+            let sym = self.table.mechanism.drive_symbol.clone();
             if r.singular {
                 self.push_log(
                     Category::Warning,
@@ -395,7 +395,7 @@ impl Instance {
                 ))
             })?;
         let p = st.current();
-        let sym = self.table.mechanism.drive_symbol;
+        let sym = self.table.mechanism.drive_symbol.clone();
         for ev in &events {
             self.v.events = self.v.events.saturating_add(1);
             if matches!(

@@ -295,9 +295,9 @@ impl Served {
                 sides: None,
             },
             Served::Mechanism(m) => ModelFile {
-                model: m.model_identifier.into(),
-                sides: match m.kind {
-                    MechanismKind::DoubleHoop { n } => Some(n),
+                model: m.model_identifier.clone(),
+                sides: match m.source {
+                    crate::sim::Source::BuiltIn(MechanismKind::DoubleHoop { n }) => Some(n),
                     _ => None,
                 },
             },
@@ -330,9 +330,9 @@ pub enum Table {
 
 impl Table {
     /// `modelIdentifier`.
-    pub fn model_identifier(&self) -> &'static str {
+    pub fn model_identifier(&self) -> &str {
         match self {
-            Table::Mechanism(t) => t.mechanism.model_identifier,
+            Table::Mechanism(t) => &t.mechanism.model_identifier,
             Table::Bus(_) => busvars::MODEL_IDENTIFIER,
         }
     }

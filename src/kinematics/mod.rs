@@ -123,6 +123,25 @@ pub enum KinematicsError {
 pub trait Evaluator: Send + Sync + std::fmt::Debug {
     /// Brings `data` to drive angle `q` (rad), for a mechanism at rest or moving.
     fn update(&self, model: &Model, data: &mut Data, q: f64) -> Result<(), KinematicsError>;
+
+    /// As [`Evaluator::update`] for a mechanism moving at drive rate `qd` (rad/s), which an
+    /// evaluator may check (the double hoop is locked at θ = φ: only rest is admissible there).
+    fn update_moving(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        q: f64,
+        qd: f64,
+    ) -> Result<(), KinematicsError> {
+        let _ = qd;
+        self.update(model, data, q)
+    }
+
+    /// Whether a workspace already at `q` may be reused for another motion state at `q` (false
+    /// when [`Evaluator::update_moving`] checks the rate).
+    fn caches(&self) -> bool {
+        true
+    }
 }
 
 /// The general path: [`update`] on the whole constraint system.

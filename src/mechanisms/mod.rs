@@ -3,8 +3,13 @@
 //!
 //! - [`sle3`]: the triple scissor-like-element unit (paper 1, SPEC §1).
 //! - [`double_hoop`]: the overconstrained scissors double-hoop truss (paper 2, SPEC §2).
+//! - [`catalogue`]: the mechanisms that can be served as FMUs, as data ([`catalogue::Mechanism`]),
+//!   and the registry of the built-ins ([`catalogue::MechanismKind`]).
+//! - [`params`]: design parameters declared once ([`crate::parameters!`]).
 //! - [`assembly`]: any mechanism described assembled at one drive angle (SPEC §5).
 
 pub mod assembly;
+pub mod catalogue;
 pub mod double_hoop;
+pub mod params;
 pub mod sle3;

@@ -29,39 +29,25 @@ use nalgebra::{
     Isometry3, Matrix3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector3,
 };
 
-/// Parameters of the triple-SLE unit (SPEC §1). `Default` is SPEC's: paper 1's Table 1 plus
-/// `l1 = 0.1` m.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct TripleSleParams {
-    /// Half link length (m): a link is `2l` long between its end joints.
-    pub l: f64,
-    /// Hub offset (m): distance from a hub's centre to its joints along the side.
-    pub l1: f64,
-    /// Link section width along the joint axis (m).
-    pub b: f64,
-    /// Link section height in the plane of the SLE (m).
-    pub h: f64,
-    /// Mass of one link (kg).
-    pub m_link: f64,
-    /// Mass of one hub (kg), a point mass.
-    pub m_hub: f64,
-    /// Gravity (m/s², world frame).
-    pub g: Vector3<f64>,
-}
-
-impl Default for TripleSleParams {
-    /// SPEC §1: `l = 2.0`, `l1 = 0.1`, `b = 0.02`, `h = 0.05`, `m_link = 0.5`, `m_hub = 0.025`,
-    /// `g = (0, 0, −9.8)`.
-    fn default() -> Self {
-        Self {
-            l: 2.0,
-            l1: 0.1,
-            b: 0.02,
-            h: 0.05,
-            m_link: 0.5,
-            m_hub: 0.025,
-            g: Vector3::new(0.0, 0.0, -9.8),
-        }
+crate::parameters! {
+    /// Parameters of the triple-SLE unit (SPEC §1). `Default` is SPEC's: paper 1's Table 1 plus
+    /// `l1 = 0.1` m.
+    #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+    pub struct TripleSleParams {
+        /// Half link length (a link is 2l between its end joints), > 0
+        pub l: f64 = 2.0 => ("l", "m", Some(0.0), None, Geometry),
+        /// Hub offset: hub centre to its joints along the side
+        pub l1: f64 = 0.1 => ("l1", "m", Some(0.0), None, Geometry),
+        /// Link section width along the joint axis, > 0
+        pub b: f64 = 0.02 => ("b", "m", Some(0.0), None, Section),
+        /// Link section height in the plane of the SLE, > 0
+        pub h: f64 = 0.05 => ("h", "m", Some(0.0), None, Section),
+        /// Mass of one link (uniform bar), > 0
+        pub m_link: f64 = 0.5 => ("m_link", "kg", Some(0.0), None, Mass),
+        /// Mass of one hub (point mass)
+        pub m_hub: f64 = 0.025 => ("m_hub", "kg", Some(0.0), None, Mass),
+        /// Gravity
+        pub g: Vector3<f64> = Vector3::new(0.0, 0.0, -9.8) => ("g", "m/s2", None, None, Gravity),
     }
 }
 
@@ -73,6 +59,86 @@ pub fn default_scenario(t: f64) -> (f64, f64, f64) {
 
 /// End time (s) of the default scenario.
 pub const DEFAULT_STOP_TIME: f64 = 2.0;
+
+/// Default of `beta_max` (rad), the deployment stop in torque-driven mode: below the flat
+/// singular position π/2 and above the default scenario's largest angle 1.1 − cos 2 = 1.516 rad,
+/// so that the motion-driven default scenario replayed in torque mode does not reach the stop.
+pub const DEFAULT_BETA_MAX: f64 = 1.55;
+
+/// The triple-SLE as an FMU serves it (the registry entry of
+/// [`crate::mechanisms::catalogue::MechanismKind::TripleSle`]).
+pub fn catalogue() -> crate::mechanisms::catalogue::Mechanism {
+    use crate::mechanisms::catalogue::{
+        Built, DeployedStop, Measure, Mechanism, MechanismDecl, StopDecl,
+    };
+    use crate::mechanisms::params::Parameters;
+    let decl = MechanismDecl {
+        model_identifier: "TripleSLE".into(),
+        description: "Triple scissor-like-element deployable unit (Sun et al. 2014), \
+                      motion-driven inverse dynamics by screw theory"
+            .into(),
+        params: TripleSleParams::specs(),
+        body_names: BODY_NAMES.iter().map(|s| s.to_string()).collect(),
+        fixed_body: 0,
+        drive_symbol: "beta".into(),
+        drive_limits: (0.0, std::f64::consts::FRAC_PI_2),
+        drive_range_doc: "(0, pi/2) rad".into(),
+        experiment: (0.0, DEFAULT_STOP_TIME, 0.01),
+        sketch: SKETCH.into(),
+        measures: vec![
+            Measure {
+                name: "triangle.side",
+                description: "Side of the equilateral triangle of hub centres, 2 l1 + 2 l \
+                              sin(beta)",
+                eval: |p| triangle(p).0,
+            },
+            Measure {
+                name: "triangle.height",
+                description: "Height between the bottom and the top hubs, 2 l cos(beta)",
+                eval: |p| triangle(p).1,
+            },
+        ],
+        stops: StopDecl {
+            folded_default: 0.05,
+            folded_description: "Folded end stop of beta (rebounds with restitution), in (0, \
+                                 beta_max) (driveMode = 1)"
+                .into(),
+            deployed: DeployedStop::Setting {
+                name: "beta_max".into(),
+                default: DEFAULT_BETA_MAX,
+                max: std::f64::consts::FRAC_PI_2,
+                range: "(0, pi/2)".into(),
+                description: "Deployment end stop of beta (latch or rebound per stopMode), < \
+                              pi/2 (driveMode = 1)"
+                    .into(),
+            },
+        },
+    };
+    Mechanism::new(decl, default_scenario, |values| {
+        let p = TripleSleParams::default()
+            .with_values(values)
+            .map_err(|e| BuildError::Parameter {
+                name: "parameter values",
+                value: values.len() as f64,
+                reason: e.to_string(),
+            })?;
+        Ok(Built {
+            model: build(&p)?,
+            evaluator: Box::new(crate::kinematics::GeneralPath),
+        })
+    })
+}
+
+/// The sketch in the FMU's documentation.
+const SKETCH: &str = r"           top hubs (height H = 2 l cos(beta))           plan view (z up)
+    hub1 -C--+        +--L- hub2 -N--+                        V3 (hubs 4 top, 5 bottom)
+             7 \    / 6              9 \  ...                 /  \
+                 B                      P                W  /      \  P
+             6 /    \ 7              8 /                    /        \
+    hub0 -A--+        +--K- hub3 -Q--+             V1 ---------B-------- V2
+        V1    side V1->V2     V2               (hubs 0 bottom, 1 top) (hubs 3 bottom, 2 top)
+  hubs 0-5 translate (hub 0 fixed), links 6-11 rotate in the vertical plane of their side;
+  drive: joint A (hub 0 - link 6), angle beta between a link and the z axis.";
 
 /// The deployment measures of SPEC §1 from a placement of the unit: the side `s` of the
 /// equilateral triangle of hub centres (`s = 2 l1 + 2 l sin β`, measured between the bottom hubs

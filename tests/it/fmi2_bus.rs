@@ -835,7 +835,7 @@ fn packaged_bus_fmu_matches_the_rlib_and_serves_only_the_bus() {
     drop(lib);
     // The mechanism FMUs, with their resources, refuse the bus's GUID.
     for k in MechanismKind::ALL {
-        let id = k.mechanism().model_identifier;
+        let id = k.mechanism().model_identifier.clone();
         let path = root.join(format!("target/fmu/{id}.fmu"));
         let Ok(f) = std::fs::File::open(&path) else {
             continue;
@@ -851,7 +851,7 @@ fn packaged_bus_fmu_matches_the_rlib_and_serves_only_the_bus() {
         // SAFETY: as above.
         let lib = unsafe { libloading::Library::new(&so) }.unwrap();
         let api = Api::load(&lib).unwrap();
-        let mdir = dir.join(id);
+        let mdir = dir.join(&id);
         let uri = packaged_resources(&mut z, &mdir);
         assert!(instantiate_at(&api, &guid(), Some(&uri)).is_null(), "{id}");
     }

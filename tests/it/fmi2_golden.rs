@@ -264,7 +264,15 @@ fn abi_run_of_the_default_experiment_matches_the_engine() {
             .collect();
         let c = instantiate(&api, &description::guid(&table), None);
         assert!(!c.is_null());
-        let rows = run_abi(&api, c, &table, &grid, &mech.scenario, &starts, &vrs);
+        let rows = run_abi(
+            &api,
+            c,
+            &table,
+            &grid,
+            mech.scenario.as_ref(),
+            &starts,
+            &vrs,
+        );
         // SAFETY: `c` is live and freed once.
         unsafe { (api.free_instance)(c) };
         for (t, (row, reference)) in grid.iter().zip(rows.iter().zip(&reference)) {

@@ -23,7 +23,7 @@ fn packaged_fmus_load_and_step_through_their_c_abi() {
 fn check(kind: MechanismKind) {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mech = kind.mechanism();
-    let id = mech.model_identifier;
+    let id = mech.model_identifier.clone();
     let fmu = root.join(format!("target/fmu/{id}.fmu"));
     if !fmu.exists() {
         println!(
@@ -61,7 +61,7 @@ fn check(kind: MechanismKind) {
     let outs = real_outputs(&table);
     let vrs: Vec<u32> = outs.iter().map(|o| o.0).collect();
     let grid = grid(&mech);
-    let rows = run_abi(&api, c, &table, &grid, &mech.scenario, &[], &vrs);
+    let rows = run_abi(&api, c, &table, &grid, mech.scenario.as_ref(), &[], &vrs);
     // SAFETY: live instance, freed once.
     unsafe { (api.free_instance)(c) };
     let reference = reference(&mech, &mech.default_values(), &grid);

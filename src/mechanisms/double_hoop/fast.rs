@@ -345,9 +345,25 @@ fn joint_residual_range(model: &Model, data: &Data, joints: std::ops::Range<usiz
 impl crate::kinematics::Evaluator for FastPath {
     /// The fast path at rest-or-moving drive angle `q`: at θ = φ, the locked state.
     fn update(&self, model: &Model, data: &mut Data, q: f64) -> Result<(), KinematicsError> {
-        FastPath::update(self, model, data, q, 0.0).map_err(|e| match e {
+        self.update_moving(model, data, q, 0.0)
+    }
+
+    /// The fast path at `(θ, θ̇)`: at θ = φ only rest is admissible.
+    fn update_moving(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        q: f64,
+        qd: f64,
+    ) -> Result<(), KinematicsError> {
+        FastPath::update(self, model, data, q, qd).map_err(|e| match e {
             MotionError::Kinematics(k) => k,
             other => KinematicsError::Evaluator(other.to_string()),
         })
+    }
+
+    /// The speed is checked at every call (θ = φ): never reuse.
+    fn caches(&self) -> bool {
+        false
     }
 }

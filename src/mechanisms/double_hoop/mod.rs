@@ -85,43 +85,113 @@ use nalgebra::{
     Isometry3, Matrix3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector3,
 };
 
-/// Parameters of the double hoop (SPEC §2). `Default` is SPEC's.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct DoubleHoopParams {
-    /// Number of sides `N` (≥ 3).
-    pub sides: usize,
-    /// `L` (m): half length of an outer scissors rod (a rod is 2L between its end joints).
-    pub big_l: f64,
-    /// `n` (m): outer node offset, from a node's centre to its rod joints.
-    pub node_n: f64,
-    /// `phi` = φ (rad): full-deployment scissors angle, in (0, π).
-    pub phi: f64,
-    /// `lambda` = λ (kg/m): linear density of every rod.
-    pub lambda: f64,
-    /// `m_inner_node` (kg): mass of an inner node (point mass).
-    pub m_inner_node: f64,
-    /// `m_outer_node` (kg): mass of an outer node (point mass).
-    pub m_outer_node: f64,
-    /// `g[1..3]` (m/s², world frame): gravity.
-    pub g: Vector3<f64>,
-}
-
-impl Default for DoubleHoopParams {
-    /// SPEC §2: N = 12, L = 1.0, n = 0.05, φ = 120°, λ = 0.3, inner node 0.10 kg, outer node
-    /// 0.15 kg, no gravity.
-    fn default() -> Self {
-        Self {
-            sides: 12,
-            big_l: 1.0,
-            node_n: 0.05,
-            phi: 120f64.to_radians(),
-            lambda: 0.3,
-            m_inner_node: 0.10,
-            m_outer_node: 0.15,
-            g: Vector3::zeros(),
-        }
+crate::parameters! {
+    /// Parameters of the double hoop (SPEC §2). `Default` is SPEC's: N = 12, L = 1.0, n = 0.05,
+    /// φ = 120°, λ = 0.3, inner node 0.10 kg, outer node 0.15 kg, no gravity (in orbit).
+    #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+    pub struct DoubleHoopParams {
+        /// Number of sides N (≥ 3); fixed when an FMU is packaged, so not an FMU parameter.
+        pub sides: usize = 12,
+        /// Half length of an outer scissors rod (a rod is 2L), > 0
+        pub big_l: f64 = 1.0 => ("L", "m", Some(0.0), None, Geometry),
+        /// Outer node offset: node centre to its rod joints, > 0
+        pub node_n: f64 = 0.05 => ("n", "m", Some(0.0), None, Geometry),
+        /// Full-deployment scissors angle, in (0, pi)
+        pub phi: f64 = 120f64.to_radians()
+            => ("phi", "rad", Some(0.0), Some(std::f64::consts::PI), Geometry),
+        /// Linear density of every rod, > 0
+        pub lambda: f64 = 0.3 => ("lambda", "kg/m", Some(0.0), None, Mass),
+        /// Mass of an inner node (point mass)
+        pub m_inner_node: f64 = 0.10 => ("m_inner_node", "kg", Some(0.0), None, Mass),
+        /// Mass of an outer node (point mass)
+        pub m_outer_node: f64 = 0.15 => ("m_outer_node", "kg", Some(0.0), None, Mass),
+        /// Gravity
+        pub g: Vector3<f64> = Vector3::zeros() => ("g", "m/s2", None, None, Gravity),
     }
 }
+
+/// The double hoop with `n` sides as an FMU serves it (the registry entry of
+/// [`crate::mechanisms::catalogue::MechanismKind::DoubleHoop`]).
+pub fn catalogue(n: u32) -> crate::mechanisms::catalogue::Mechanism {
+    use crate::mechanisms::catalogue::{
+        Built, DeployedStop, Measure, Mechanism, MechanismDecl, StopDecl,
+    };
+    use crate::mechanisms::params::Parameters;
+    let sides = n as usize;
+    // The body names are the builder's (18 per sector); an invalid N has none and fails at
+    // build time with the builder's message.
+    let body_names = build(&DoubleHoopParams {
+        sides,
+        ..DoubleHoopParams::default()
+    })
+    .map(|m| m.bodies.iter().map(|b| b.name.clone()).collect())
+    .unwrap_or_default();
+    let decl = MechanismDecl {
+        model_identifier: "DoubleHoopTruss".into(),
+        description: "Overconstrained scissors double-hoop truss deployable antenna mechanism, \
+                      motion-driven inverse dynamics by screw theory"
+            .into(),
+        params: DoubleHoopParams::specs(),
+        body_names,
+        fixed_body: 3,
+        drive_symbol: "theta".into(),
+        // Declared limits of angle_in: (0, pi) holds for every phi; the engine checks the
+        // actual (0, phi].
+        drive_limits: (0.0, std::f64::consts::PI),
+        drive_range_doc: "(0, phi] rad, at phi only at rest".into(),
+        experiment: (0.0, DEFAULT_STOP_TIME, 1.0),
+        sketch: SKETCH.into(),
+        measures: vec![
+            Measure {
+                name: "aperture.diameter",
+                description: "Aperture diameter: diameter 2 R_out of the circle through the outer \
+                              node centres",
+                eval: |p| aperture(p).0,
+            },
+            Measure {
+                name: "aperture.height",
+                description: "Height of the hoop: outer top node above outer bottom node, 2 L \
+                              cos(theta/2)",
+                eval: |p| aperture(p).1,
+            },
+        ],
+        stops: StopDecl {
+            folded_default: 1f64.to_radians(),
+            folded_description: "Folded end stop of theta (rebounds with restitution), in (0, \
+                                 phi) (driveMode = 1)"
+                .into(),
+            deployed: DeployedStop::Parameter { name: "phi".into() },
+        },
+    };
+    Mechanism::new(decl, default_scenario, move |values| {
+        let p = DoubleHoopParams {
+            sides,
+            ..DoubleHoopParams::default()
+        }
+        .with_values(values)
+        .map_err(|e| BuildError::Parameter {
+            name: "parameter values",
+            value: values.len() as f64,
+            reason: e.to_string(),
+        })?;
+        let model = build(&p)?;
+        let fast = fast::FastPath::new(&p, Part::Hoop)?;
+        Ok(Built {
+            model,
+            evaluator: Box::new(fast),
+        })
+    })
+}
+
+/// The sketch in the FMU's documentation.
+const SKETCH: &str = r"  top view, sector j (vertex j + side j -> j+1); z out of the page
+        vertex j+1
+        OT/OB_j+1 o-----------o IT/IB_j+1        outer hoop (rods 2L)   inner hoop (rods 2l = 2 rho L)
+                 /   outer    /  side j          each side: a scissors (rods Sa, Sb, hinge on the
+                /    side j  /  (inner)          mid-plane) and two 3R chords (top, bottom)
+   OT/OB_j o--CS_j--o IT/IB_j                    connected scissors CS_j (radial plane) at every vertex
+  nodes (IT, IB, OT, OB) translate; OB0 is fixed; the drive is the hinge CH0 of the connected
+  scissors at vertex 0, angle theta between the two rods of a scissors (0 folded, phi deployed).";
 
 /// Which assembly to build: the closed hoop or one of paper 2's open sub-assemblies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
