@@ -1,7 +1,7 @@
 """The FMI benchmark loop through fmpy (see BENCHMARKS.md, section FMI):
 set 3 inputs + fmi2DoStep + get every Real output and dof.
 
-usage: .venv/bin/python tests/python/bench_fmpy.py [TripleSLE|DoubleHoopTruss] [steps]
+usage: .venv/bin/python scripts/bench_fmpy.py [TripleSLE|DoubleHoopTruss] [steps]
 """
 
 import math
@@ -12,7 +12,7 @@ from pathlib import Path
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def main():
