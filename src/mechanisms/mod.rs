@@ -4,7 +4,9 @@
 //! - [`sle3`]: the triple scissor-like-element unit (paper 1, SPEC §1).
 //! - [`double_hoop`]: the overconstrained scissors double-hoop truss (paper 2, SPEC §2).
 //! - [`assembly`]: any mechanism described assembled at one drive angle (SPEC §5).
+//! - [`file`]: mechanism files (SPEC §5), TOML text read into an assembly and written back.
 
 pub mod assembly;
 pub mod double_hoop;
+pub mod file;
 pub mod sle3;

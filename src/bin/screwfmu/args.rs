@@ -12,6 +12,22 @@ pub enum Verb {
     Mobility,
     /// Default deployment scenario to CSV and plots.
     Deploy,
+    /// A built-in mechanism written as a mechanism file.
+    Describe,
+}
+
+impl Verb {
+    /// Every verb, in the order of `--help`.
+    const ALL: [Verb; 3] = [Verb::Mobility, Verb::Deploy, Verb::Describe];
+
+    /// The word on the command line.
+    fn word(self) -> &'static str {
+        match self {
+            Verb::Mobility => "mobility",
+            Verb::Deploy => "deploy",
+            Verb::Describe => "describe",
+        }
+    }
 }
 
 /// Which mechanism.
@@ -21,6 +37,19 @@ pub enum Mech {
     Sle3,
     /// The double-hoop truss (SPEC §2).
     Hoop,
+    /// A mechanism file (SPEC §5), named by its path.
+    File,
+}
+
+impl Mech {
+    /// The word on the command line (`FILE` for a mechanism file's path).
+    fn word(self) -> &'static str {
+        match self {
+            Mech::Sle3 => "sle3",
+            Mech::Hoop => "hoop",
+            Mech::File => "FILE",
+        }
+    }
 }
 
 /// One `screwfmu <verb> <mechanism>` command of the table.
@@ -67,12 +96,38 @@ pub const COMMANDS: &[CommandSpec] = &[
         mech: Mech::Hoop,
         summary: "default deployment of the double-hoop truss (cycloidal 10° -> 118° in 120 s) to CSV and SVG plots",
     },
+    CommandSpec {
+        verb: Verb::Mobility,
+        mech: Mech::File,
+        summary: "mobility report of the mechanism of a mechanism file (SPEC §5), whatever its DOF",
+    },
+    CommandSpec {
+        verb: Verb::Deploy,
+        mech: Mech::File,
+        summary: "the default scenario of a mechanism file ([scenario]: cycloidal from drive.angle to `to` in \
+                  `duration` s) to CSV and SVG plots; the mechanism must have DOF 1",
+    },
+    CommandSpec {
+        verb: Verb::Describe,
+        mech: Mech::Sle3,
+        summary: "writes the triple-SLE unit (SPEC §1 defaults) as a mechanism file, assembled at β = 0.1",
+    },
+    CommandSpec {
+        verb: Verb::Describe,
+        mech: Mech::Hoop,
+        summary: "writes the double-hoop truss (SPEC §2 defaults) or a sub-assembly as a mechanism file, \
+                  assembled at θ = 10°",
+    },
 ];
 
 const MOBILITY_SLE3: (Verb, Mech) = (Verb::Mobility, Mech::Sle3);
 const MOBILITY_HOOP: (Verb, Mech) = (Verb::Mobility, Mech::Hoop);
 const DEPLOY_SLE3: (Verb, Mech) = (Verb::Deploy, Mech::Sle3);
 const DEPLOY_HOOP: (Verb, Mech) = (Verb::Deploy, Mech::Hoop);
+const MOBILITY_FILE: (Verb, Mech) = (Verb::Mobility, Mech::File);
+const DEPLOY_FILE: (Verb, Mech) = (Verb::Deploy, Mech::File);
+const DESCRIBE_SLE3: (Verb, Mech) = (Verb::Describe, Mech::Sle3);
+const DESCRIBE_HOOP: (Verb, Mech) = (Verb::Describe, Mech::Hoop);
 
 /// The options.
 pub const FLAGS: &[FlagSpec] = &[
@@ -85,9 +140,16 @@ pub const FLAGS: &[FlagSpec] = &[
                report says so and gives the DOF of the regular configurations next to it",
     },
     FlagSpec {
+        name: "--angle",
+        value: "RAD",
+        commands: &[MOBILITY_FILE],
+        help: "drive angle in rad (a number or a multiple of pi, as for --beta), in the file's \
+               (drive.min, drive.max); other angles than drive.angle need the loop-closure solver",
+    },
+    FlagSpec {
         name: "--n",
         value: "N",
-        commands: &[MOBILITY_HOOP, DEPLOY_HOOP],
+        commands: &[MOBILITY_HOOP, DEPLOY_HOOP, DESCRIBE_HOOP],
         help: "number of sides of the hoop, an integer >= 3",
     },
     FlagSpec {
@@ -100,15 +162,21 @@ pub const FLAGS: &[FlagSpec] = &[
     FlagSpec {
         name: "--part",
         value: "PART",
-        commands: &[MOBILITY_HOOP],
+        commands: &[MOBILITY_HOOP, DESCRIBE_HOOP],
         help: "what to analyse: hoop (the closed double hoop), one-sector (one side of each hoop \
                with the connected scissors at both ends) or two-sectors",
     },
     FlagSpec {
         name: "--out",
         value: "DIR",
-        commands: &[DEPLOY_SLE3, DEPLOY_HOOP],
+        commands: &[DEPLOY_SLE3, DEPLOY_HOOP, DEPLOY_FILE],
         help: "output directory, created if missing",
+    },
+    FlagSpec {
+        name: "--out",
+        value: "FILE",
+        commands: &[DESCRIBE_SLE3, DESCRIBE_HOOP],
+        help: "the mechanism file to write (its directory must exist); '-' or no --out writes to stdout",
     },
     FlagSpec {
         name: "--dt",
@@ -186,6 +254,34 @@ pub enum Command {
     MobilityHoop(HoopMobilityArgs),
     /// `deploy hoop`.
     DeployHoop(HoopDeployArgs),
+    /// `mobility FILE`.
+    MobilityFile {
+        /// The mechanism file.
+        path: PathBuf,
+        /// `--angle` (rad), not yet range-checked (the range is the file's).
+        angle: Option<f64>,
+    },
+    /// `deploy FILE`.
+    DeployFile {
+        /// The mechanism file.
+        path: PathBuf,
+        /// Output directory.
+        out: PathBuf,
+    },
+    /// `describe sle3`.
+    DescribeSle3 {
+        /// Where to write the file; `None`: stdout.
+        out: Option<PathBuf>,
+    },
+    /// `describe hoop`.
+    DescribeHoop {
+        /// Number of sides; `None` means the mechanism's default (12).
+        n: Option<u32>,
+        /// The assembly to describe.
+        part: HoopPart,
+        /// Where to write the file; `None`: stdout.
+        out: Option<PathBuf>,
+    },
 }
 
 const SEE_HELP: &str = "see 'screwfmu --help'";
@@ -199,31 +295,52 @@ pub fn parse(args: &[String]) -> Result<Command, CliError> {
     if args.iter().any(|a| a == "-V" || a == "--version") {
         return Ok(Command::Version);
     }
+    let verbs: Vec<&str> = Verb::ALL.iter().map(|v| v.word()).collect();
     let Some(verb_arg) = args.first() else {
         return Err(CliError::usage(format!(
-            "missing command: expected 'screwfmu <mobility|deploy> <sle3|hoop> [OPTIONS]'; {SEE_HELP}"
+            "missing command: expected 'screwfmu <{}> <sle3|hoop|FILE> [OPTIONS]'; {SEE_HELP}",
+            verbs.join("|")
         )));
     };
-    let verb = match verb_arg.as_str() {
-        "mobility" => Verb::Mobility,
-        "deploy" => Verb::Deploy,
-        other => {
-            return Err(CliError::usage(format!(
-                "unknown command '{other}': expected 'mobility' or 'deploy'; {SEE_HELP}"
-            )));
-        }
+    let Some(verb) = Verb::ALL.into_iter().find(|v| v.word() == verb_arg) else {
+        return Err(CliError::usage(format!(
+            "unknown command '{verb_arg}': expected {}; {SEE_HELP}",
+            quoted_or(&verbs)
+        )));
     };
-    let mech = match args.get(1).map(String::as_str) {
-        Some("sle3") => Mech::Sle3,
-        Some("hoop") => Mech::Hoop,
-        Some(other) => {
-            return Err(CliError::usage(format!(
-                "unknown mechanism '{other}' for '{verb_arg}': expected 'sle3' or 'hoop'; {SEE_HELP}"
-            )));
-        }
+    let mechs: Vec<Mech> = COMMANDS
+        .iter()
+        .filter(|c| c.verb == verb)
+        .map(|c| c.mech)
+        .collect();
+    let words: Vec<&str> = mechs
+        .iter()
+        .map(|m| match m {
+            Mech::File => "a mechanism file",
+            m => m.word(),
+        })
+        .collect();
+    let Some(mech_arg) = args.get(1) else {
+        let examples: Vec<String> = mechs
+            .iter()
+            .map(|m| format!("'screwfmu {verb_arg} {}'", m.word()))
+            .collect();
+        return Err(CliError::usage(format!(
+            "'{verb_arg}' needs a mechanism: {}",
+            examples.join(" or ")
+        )));
+    };
+    let mech = match mechs
+        .iter()
+        .copied()
+        .find(|m| *m != Mech::File && m.word() == mech_arg)
+    {
+        Some(m) => m,
+        None if mechs.contains(&Mech::File) => file_argument(verb_arg, mech_arg, &words)?,
         None => {
             return Err(CliError::usage(format!(
-                "'{verb_arg}' needs a mechanism: 'screwfmu {verb_arg} sle3' or 'screwfmu {verb_arg} hoop'"
+                "unknown mechanism '{mech_arg}' for '{verb_arg}': expected {}; {SEE_HELP}",
+                quoted_or(&words)
             )));
         }
     };
@@ -235,6 +352,15 @@ pub fn parse(args: &[String]) -> Result<Command, CliError> {
             .map(|(_, v)| v.as_str())
     };
     let n = get("--n").map(parse_sides).transpose()?;
+    let part = || match get("--part") {
+        None | Some("hoop") => Ok(HoopPart::Hoop),
+        Some("one-sector") => Ok(HoopPart::OneSector),
+        Some("two-sectors") => Ok(HoopPart::TwoSectors),
+        Some(other) => Err(CliError::usage(format!(
+            "invalid value '{other}' for --part: expected hoop, one-sector or two-sectors"
+        ))),
+    };
+    let path = || PathBuf::from(mech_arg);
     Ok(match (verb, mech) {
         (Verb::Mobility, Mech::Sle3) => Command::MobilitySle3 {
             beta: match get("--beta") {
@@ -254,22 +380,82 @@ pub fn parse(args: &[String]) -> Result<Command, CliError> {
             theta_deg: get("--theta")
                 .map(|v| parse_finite("--theta", v, "an angle in degrees"))
                 .transpose()?,
-            part: match get("--part") {
-                None | Some("hoop") => HoopPart::Hoop,
-                Some("one-sector") => HoopPart::OneSector,
-                Some("two-sectors") => HoopPart::TwoSectors,
-                Some(other) => {
-                    return Err(CliError::usage(format!(
-                        "invalid value '{other}' for --part: expected hoop, one-sector or two-sectors"
-                    )));
-                }
-            },
+            part: part()?,
         }),
         (Verb::Deploy, Mech::Hoop) => Command::DeployHoop(HoopDeployArgs {
             n,
             out: parse_out(get("--out"), "out/hoop")?,
         }),
+        (Verb::Mobility, Mech::File) => Command::MobilityFile {
+            path: path(),
+            angle: get("--angle")
+                .map(|v| parse_angle("--angle", v))
+                .transpose()?,
+        },
+        (Verb::Deploy, Mech::File) => {
+            let stem = path()
+                .file_stem()
+                .map_or("mechanism".into(), |s| s.to_string_lossy().into_owned());
+            Command::DeployFile {
+                path: path(),
+                out: parse_out(get("--out"), &format!("out/{stem}"))?,
+            }
+        }
+        (Verb::Describe, Mech::Sle3) => Command::DescribeSle3 {
+            out: parse_file_out(get("--out"))?,
+        },
+        (Verb::Describe, Mech::Hoop) => Command::DescribeHoop {
+            n,
+            part: part()?,
+            out: parse_file_out(get("--out"))?,
+        },
+        (verb, mech) => {
+            return Err(CliError::usage(format!(
+                "'screwfmu {} {}' is not a command; {SEE_HELP}",
+                verb.word(),
+                mech.word()
+            )));
+        }
     })
+}
+
+/// The mechanism argument of a command that takes a file: an existing path, or an error that
+/// says what was expected.
+fn file_argument(verb: &str, arg: &str, words: &[&str]) -> Result<Mech, CliError> {
+    let path = std::path::Path::new(arg);
+    if path.exists() {
+        return Ok(Mech::File);
+    }
+    // A bare word (no extension, no directory) was meant as a mechanism name.
+    if path.extension().is_none() && path.parent().is_none_or(|p| p.as_os_str().is_empty()) {
+        Err(CliError::usage(format!(
+            "unknown mechanism '{arg}' for '{verb}': expected {} (no file '{arg}' exists); {SEE_HELP}",
+            quoted_or(words)
+        )))
+    } else {
+        Err(CliError::usage(format!(
+            "cannot read mechanism file '{arg}': no such file"
+        )))
+    }
+}
+
+/// `'a', 'b' or 'c'` (words that are not identifiers stay unquoted).
+fn quoted_or(words: &[&str]) -> String {
+    let q: Vec<String> = words
+        .iter()
+        .map(|w| {
+            if w.contains(' ') {
+                (*w).to_string()
+            } else {
+                format!("'{w}'")
+            }
+        })
+        .collect();
+    match q.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+        Some((last, _)) => last.clone(),
+        None => String::new(),
+    }
 }
 
 /// Pairs every option with its value, checking that it exists, applies to the command and is
@@ -292,18 +478,19 @@ fn collect_flags(
             Some((n, v)) => (n, Some(v.to_string())),
             None => (arg.as_str(), None),
         };
-        let Some(spec) = FLAGS.iter().find(|f| f.name == name) else {
+        let named: Vec<&FlagSpec> = FLAGS.iter().filter(|f| f.name == name).collect();
+        if named.is_empty() {
             return Err(CliError::usage(format!(
                 "unknown option '{name}' for '{command}' (its options: {}); {SEE_HELP}",
                 options_of(verb, mech)
             )));
-        };
-        if !spec.commands.contains(&(verb, mech)) {
+        }
+        let Some(spec) = named.iter().find(|f| f.commands.contains(&(verb, mech))) else {
             return Err(CliError::usage(format!(
                 "option {name} does not apply to '{command}' (its options: {}); {SEE_HELP}",
                 options_of(verb, mech)
             )));
-        }
+        };
         let value = match inline {
             Some(v) => v,
             None => match it.next() {
@@ -325,15 +512,7 @@ fn collect_flags(
 }
 
 fn command_name(verb: Verb, mech: Mech) -> String {
-    let v = match verb {
-        Verb::Mobility => "mobility",
-        Verb::Deploy => "deploy",
-    };
-    let m = match mech {
-        Mech::Sle3 => "sle3",
-        Mech::Hoop => "hoop",
-    };
-    format!("screwfmu {v} {m}")
+    format!("screwfmu {} {}", verb.word(), mech.word())
 }
 
 fn options_of(verb: Verb, mech: Mech) -> String {
@@ -451,6 +630,15 @@ fn parse_sides(v: &str) -> Result<u32, CliError> {
     }
 }
 
+/// `--out FILE` of `describe`: `None` (stdout) when absent or `-`.
+fn parse_file_out(v: Option<&str>) -> Result<Option<PathBuf>, CliError> {
+    match v {
+        Some("") => Err(CliError::usage("--out needs a file name, not ''")),
+        Some("-") | None => Ok(None),
+        Some(f) => Ok(Some(PathBuf::from(f))),
+    }
+}
+
 /// `--out`, or the default directory.
 fn parse_out(v: Option<&str>, default: &str) -> Result<PathBuf, CliError> {
     match v {
@@ -468,7 +656,10 @@ pub fn help(hoop_available: bool) -> String {
         env!("CARGO_PKG_VERSION"),
         " - screw-theory kinematics and dynamics of deployable scissor mechanisms\n\n"
     ));
-    s.push_str("USAGE:\n    screwfmu <COMMAND> <MECHANISM> [OPTIONS]\n\nCOMMANDS:\n");
+    s.push_str(
+        "USAGE:\n    screwfmu <COMMAND> <sle3|hoop|FILE> [OPTIONS]\n    (FILE: a mechanism file, SPEC §5; \
+         see docs/mechanism-files.md)\n\nCOMMANDS:\n",
+    );
     for c in COMMANDS {
         let name = command_name(c.verb, c.mech);
         let opts: Vec<String> = FLAGS
@@ -477,17 +668,18 @@ pub fn help(hoop_available: bool) -> String {
             .map(|f| format!("[{} {}]", f.name, f.value))
             .collect();
         s.push_str(&format!("    {name} {}\n", opts.join(" ")));
-        s.push_str(&format!("        {}", c.summary));
-        if c.mech == Mech::Hoop && !hoop_available {
-            s.push_str(" (not available in this build)");
-        }
-        s.push('\n');
+        let unavailable = if c.mech == Mech::Hoop && !hoop_available {
+            " (not available in this build)"
+        } else {
+            ""
+        };
+        s.push_str(&wrap(&format!("{}{unavailable}", c.summary), 8, 92));
     }
     s.push_str("\nOPTIONS:\n");
     for f in FLAGS {
         s.push_str(&format!("    {} {}\n", f.name, f.value));
         s.push_str(&wrap(
-            &format!("{} (default {})", f.help, default_of(f.name)),
+            &format!("{} (default {})", f.help, default_of(f)),
             8,
             92,
         ));
@@ -506,26 +698,38 @@ pub fn help(hoop_available: bool) -> String {
          (time, θ, its rate and acceleration, torque, energies, and the motion of paper 2's selected\n\
          components), hoop_fig18_angular_velocity.svg ... hoop_fig22_torque.svg like paper 2's\n\
          Figs. 18-22, and hoop_top_view.svg, hoop_side_view.svg.\n\
+         \nOUTPUT of deploy FILE (in --out; {file_rows} output times over the scenario, the last one\n\
+         before it when `to` is an end of the range): <name>_trajectory.csv (time, drive angle, rate\n\
+         and acceleration, torque, kinetic and potential energy, and per body the position, angular\n\
+         and linear velocity, angular and linear acceleration of its centre of mass, world frame) and\n\
+         <name>_drive.svg, <name>_torque.svg, <name>_energy.svg, <name>_body_speeds.svg.\n\
+         \nOUTPUT of describe: the mechanism file's TOML text (stdout or --out FILE).\n\
          \nConventions: SI units and rad (degrees where an option says so); world frame with z up (the\n\
          hoop's axis), origin at the fixed body's centre (hub 0; node OB_0); positive drive torque\n\
-         does positive work as the drive angle (β, θ) increases.\n\
-         \nEXIT STATUS: 0 success; 2 bad arguments or unwritable output; 1 a failure of the\n\
-         computation.\n",
+         does positive work as the drive angle (β, θ, a file's drive angle) increases.\n\
+         \nEXIT STATUS: 0 success; 2 bad arguments, an unreadable or invalid mechanism file (or one\n\
+         with DOF other than 1 for deploy), or unwritable output; 1 a failure of the computation.\n",
         dt = crate::hoop::DEPLOY_DT,
+        file_rows = crate::file::INTERVALS + 1,
         stop = screwfmu::mechanisms::double_hoop::DEFAULT_STOP_TIME,
     ));
     s
 }
 
 /// The default of an option, in words, from the constants the commands use.
-fn default_of(flag: &str) -> String {
+fn default_of(flag: &FlagSpec) -> String {
     let hoop = screwfmu::mechanisms::double_hoop::DoubleHoopParams::default();
-    match flag {
+    match (flag.name, flag.value) {
+        ("--out", "FILE") => return "stdout".into(),
+        ("--out", _) => return "out/sle3, out/hoop or out/<FILE's stem>".into(),
+        ("--angle", _) => return "the file's drive.angle".into(),
+        _ => {}
+    }
+    match flag.name {
         "--beta" => format!("{DEFAULT_BETA}"),
         "--n" => format!("{}", hoop.sides),
         "--theta" => format!("{}", crate::hoop::DEFAULT_THETA_DEG),
         "--part" => "hoop".into(),
-        "--out" => "out/sle3 or out/hoop".into(),
         "--dt" => format!("{DEFAULT_DT}"),
         _ => "none".into(),
     }

@@ -4,7 +4,8 @@ use std::fmt;
 use std::path::Path;
 
 /// Exit code of a bad invocation: unknown command or option, bad or out-of-range value, an
-/// output directory that cannot be written.
+/// input file that cannot be read or is not a valid mechanism file, an output directory that
+/// cannot be written.
 pub const EXIT_USAGE: u8 = 2;
 
 /// Exit code of a failure of the computation itself (e.g. the solver meets a singular
@@ -18,6 +19,8 @@ pub enum CliError {
     Usage(String),
     /// An output file or directory cannot be written.
     Output(String),
+    /// An input file cannot be read or is not a valid mechanism file (for the command).
+    Input(String),
     /// The computation failed.
     Engine(String),
 }
@@ -36,7 +39,7 @@ impl CliError {
     /// The process exit code for this error.
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Usage(_) | Self::Output(_) => EXIT_USAGE,
+            Self::Usage(_) | Self::Output(_) | Self::Input(_) => EXIT_USAGE,
             Self::Engine(_) => EXIT_FAILURE,
         }
     }
@@ -45,7 +48,7 @@ impl CliError {
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let msg = match self {
-            Self::Usage(m) | Self::Output(m) | Self::Engine(m) => m,
+            Self::Usage(m) | Self::Output(m) | Self::Input(m) | Self::Engine(m) => m,
         };
         // One line, whatever the message carries (e.g. an io::Error with a newline).
         let one_line: String = msg

@@ -5,14 +5,21 @@
 //! screwfmu mobility hoop [--n N] [--theta DEG] [--part hoop|one-sector|two-sectors]
 //! screwfmu deploy sle3 [--out DIR] [--dt S]
 //! screwfmu deploy hoop [--n N] [--out DIR]
+//! screwfmu mobility FILE [--angle RAD]
+//! screwfmu deploy FILE [--out DIR]
+//! screwfmu describe sle3 [--out FILE]
+//! screwfmu describe hoop [--n N] [--part PART] [--out FILE]
 //! ```
 //! Modules: `args` (the command and option tables, parsing, `--help`), `error` (the one error
 //! type and its exit codes), `sle3` (the triple-SLE commands), `hoop` (the double hoop's),
-//! `table` (CSV), `plot` (SVG line charts). Results go to stdout, one-line errors to stderr;
+//! `file` (a mechanism file's), `describe` (the built-ins as mechanism files), `table` (CSV),
+//! `plot` (SVG line charts), `summary` (what deployments' summaries share). Results go to stdout, one-line errors to stderr;
 //! exit status 0, 2 (bad arguments or output, missing command) or 1 (computation failed).
 
 mod args;
+mod describe;
 mod error;
+mod file;
 // NOTE: `hoop.rs` (the double hoop's commands) provides `AVAILABLE`, `mobility(&HoopMobilityArgs)`
 // and `deploy(&HoopDeployArgs)`, the interface `args.rs` and `--help` rely on.
 mod hoop;
@@ -63,5 +70,9 @@ fn run(argv: &[String]) -> Result<String, CliError> {
         Command::DeploySle3 { out, dt } => sle3::deploy(&out, dt),
         Command::MobilityHoop(a) => hoop::mobility(&a),
         Command::DeployHoop(a) => hoop::deploy(&a),
+        Command::MobilityFile { path, angle } => file::mobility(&path, angle),
+        Command::DeployFile { path, out } => file::deploy(&path, &out),
+        Command::DescribeSle3 { out } => describe::sle3(out.as_deref()),
+        Command::DescribeHoop { n, part, out } => describe::hoop(n, part, out.as_deref()),
     }
 }
