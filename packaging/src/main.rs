@@ -35,10 +35,16 @@ fn root() -> PathBuf {
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let r = match args.first().map(String::as_str) {
-        Some("fmu") => parse_fmu_options(&args[1..]).and_then(|o| build_fmus(&o).map(|_| ())),
+        Some("fmu") => parse_fmu_options(&args[1..]).and_then(|o| match &o.mechanism {
+            Some(file) => build_file_fmu(file, o.out.as_deref()).map(|_| ()),
+            None => build_fmus(&o).map(|_| ()),
+        }),
         Some("run") => run_main_job(),
         Some("test") => run_tests(),
-        _ => Err("usage: cargo xtask fmu [--hoop-n N] | run | test".into()),
+        _ => Err(
+            "usage: cargo xtask fmu [--hoop-n N | --mechanism FILE [--out PATH]] | run | test"
+                .into(),
+        ),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
@@ -54,6 +60,10 @@ fn main() -> ExitCode {
 struct FmuOptions {
     /// N of the double hoop (None = the default, 12).
     hoop_n: Option<u32>,
+    /// A mechanism file (SPEC §5) to package instead of the built-in FMUs.
+    mechanism: Option<PathBuf>,
+    /// Where to write the mechanism file's FMU (default `target/fmu/<name>.fmu`).
+    out: Option<PathBuf>,
 }
 
 fn parse_fmu_options(args: &[String]) -> Res<FmuOptions> {
@@ -71,8 +81,22 @@ fn parse_fmu_options(args: &[String]) -> Res<FmuOptions> {
                 }
                 o.hoop_n = Some(n);
             }
+            "--mechanism" => {
+                let v = it.next().ok_or("--mechanism needs a file")?;
+                o.mechanism = Some(PathBuf::from(v));
+            }
+            "--out" => {
+                let v = it.next().ok_or("--out needs a path")?;
+                o.out = Some(PathBuf::from(v));
+            }
             other => return Err(format!("fmu: unknown option {other}")),
         }
+    }
+    if o.out.is_some() && o.mechanism.is_none() {
+        return Err("fmu: --out is an option of --mechanism FILE".into());
+    }
+    if o.mechanism.is_some() && o.hoop_n.is_some() {
+        return Err("fmu: --hoop-n and --mechanism exclude each other".into());
     }
     Ok(o)
 }
@@ -127,48 +151,105 @@ fn run(cmd: &mut Command, what: &str) -> Res<()> {
 
 fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
     let out_dir = root().join("target/fmu");
-    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let so = build_binary()?;
-    let binary = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+    let binary = read_binary(&build_binary()?)?;
     let mut fmus = Vec::new();
     for served in units(o) {
         let model_file = served.model_file();
         let table = served.table();
-        let id = table.model_identifier();
-        let xml = table.render();
-        let committed = root().join("modelDescription").join(format!("{id}.xml"));
+        let id = table.model_identifier().to_string();
         let default_options = hoop_n(&table).is_none_or(|n| n == DEFAULT_HOOP_SIDES);
         if default_options {
+            let committed = root().join("modelDescription").join(format!("{id}.xml"));
             let on_disk = std::fs::read_to_string(&committed).unwrap_or_default();
-            if on_disk != xml {
+            if on_disk != table.render() {
                 return Err(format!(
                     "{} is stale: run UPDATE_EXPECT=1 cargo test --test it fmi2_golden",
                     committed.display()
                 ));
             }
         }
-        let html = match &table {
-            Table::Mechanism(t) => doc::index_html(t)?,
-            Table::Bus(t) => doc::bus_index_html(t),
-        };
-        let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
-            ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
-            (format!("binaries/linux64/{id}.so"), binary.clone(), 0o755),
-            ("documentation/index.html".into(), html.into_bytes(), 0o644),
-            (
-                format!("resources/{}", screwfmu::fmi2::unit::MODEL_FILE),
-                model_file.into_bytes(),
-                0o644,
-            ),
-        ];
-        entries.sort_by(|a, b| a.0.cmp(&b.0));
+        let resources = vec![(
+            screwfmu::fmi2::unit::MODEL_FILE.to_string(),
+            model_file.into_bytes(),
+        )];
         let path = out_dir.join(format!("{id}.fmu"));
-        write_zip(&path, &entries)?;
-        let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
-        println!("xtask: wrote {} ({size} bytes)", path.display());
+        package_fmu(&table, resources, &binary, &path)?;
         fmus.push(path);
     }
     Ok(fmus)
+}
+
+/// `cargo xtask fmu --mechanism FILE [--out PATH]`: the FMU of a mechanism file (SPEC §5), with
+/// the file verbatim in its `resources/`, where the binary reads it at `fmi2Instantiate`.
+fn build_file_fmu(file: &Path, out: Option<&Path>) -> Res<PathBuf> {
+    use screwfmu::mechanisms::catalogue;
+    let (f, bytes) = read_mechanism_file(file)?;
+    f.build_for_motion().map_err(|e| e.to_string())?;
+    let mech = screwfmu::sim::Mechanism::from_file(&f, catalogue::content_digest(&bytes));
+    let table = Served::Mechanism(Box::new(mech)).table();
+    let id = table.model_identifier().to_string();
+    let path = out.map_or_else(
+        || root().join("target/fmu").join(format!("{id}.fmu")),
+        Path::to_path_buf,
+    );
+    let binary = read_binary(&build_binary()?)?;
+    let resources = vec![(screwfmu::fmi2::unit::MECHANISM_FILE.to_string(), bytes)];
+    package_fmu(&table, resources, &binary, &path)?;
+    Ok(path)
+}
+
+/// A mechanism file read and checked (at most [`screwfmu::mechanisms::file::MAX_FILE_BYTES`]
+/// bytes are read), with its bytes.
+fn read_mechanism_file(path: &Path) -> Res<(screwfmu::mechanisms::file::MechanismFile, Vec<u8>)> {
+    use screwfmu::mechanisms::file;
+    use std::io::Read as _;
+    let f = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut bytes = Vec::new();
+    f.take(file::MAX_FILE_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    let parsed =
+        file::parse_bytes(&bytes, &path.display().to_string()).map_err(|e| e.to_string())?;
+    Ok((parsed, bytes))
+}
+
+fn read_binary(path: &Path) -> Res<Vec<u8>> {
+    std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Writes one FMU: its description, the binary as `binaries/linux64/<id>.so`, the
+/// documentation page and `resources` (name under `resources/`, bytes).
+fn package_fmu(
+    table: &Table,
+    resources: Vec<(String, Vec<u8>)>,
+    binary: &[u8],
+    path: &Path,
+) -> Res<()> {
+    let id = table.model_identifier();
+    let html = match table {
+        Table::Mechanism(t) => doc::index_html(t)?,
+        Table::Bus(t) => doc::bus_index_html(t),
+    };
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+        (
+            "modelDescription.xml".into(),
+            table.render().into_bytes(),
+            0o644,
+        ),
+        (format!("binaries/linux64/{id}.so"), binary.to_vec(), 0o755),
+        ("documentation/index.html".into(), html.into_bytes(), 0o644),
+    ];
+    for (name, bytes) in resources {
+        entries.push((format!("resources/{name}"), bytes, 0o644));
+    }
+    entries.sort_by(|a, b| a.0.cmp(&b.0));
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    write_zip(path, &entries)?;
+    let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
+    println!("xtask: wrote {} ({size} bytes)", path.display());
+    Ok(())
 }
 
 /// Release-builds the one binary every FMU carries (it serves the model its FMU's

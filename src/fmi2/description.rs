@@ -122,19 +122,8 @@ pub fn guid<T: Describe + ?Sized>(table: &T) -> String {
     guid_of(&render_with_guid(table, ""))
 }
 
-fn fnv1a(bytes: &[u8], offset: u64) -> u64 {
-    let mut h = offset;
-    for &b in bytes {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
-}
-
 fn guid_of(text: &str) -> String {
-    let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
-    let b = fnv1a(text.as_bytes(), 0x6c62_272e_07bb_0142);
-    let x = (u128::from(a) << 64) | u128::from(b);
+    let x = crate::mechanisms::catalogue::fnv1a_128(text.as_bytes());
     let h = format!("{x:032x}");
     format!(
         "{{{}-{}-{}-{}-{}}}",

@@ -13,6 +13,7 @@ use super::common::{Category, Core, LogRecord, State};
 use super::description;
 use super::instance::{Instance, SavedState};
 use super::status::{Fmi2Error, Fmi2Res};
+use crate::mechanisms::{catalogue, file};
 use crate::sim::{Mechanism, MechanismKind};
 use crate::variables::VariableTable;
 use crate::variables::bus::{self as busvars, BusTable};
@@ -216,6 +217,10 @@ pub enum Served {
 /// The file in an FMU's `resources/` that names the model the FMU is (see [`super`]'s docs).
 pub const MODEL_FILE: &str = "model.toml";
 
+/// The file in the `resources/` of an FMU made from a user's mechanism file (SPEC §5): that
+/// file, verbatim.
+pub const MECHANISM_FILE: &str = "mechanism.toml";
+
 /// Largest [`MODEL_FILE`] read (bytes): the file is a few lines.
 const MODEL_FILE_MAX_BYTES: u64 = 64 * 1024;
 
@@ -241,25 +246,27 @@ impl Served {
             .collect()
     }
 
-    /// The models a binary serves for an FMU whose resource directory is `dir`: the one its
-    /// [`MODEL_FILE`] names, or every built-in model when there is no directory or no such file.
-    /// An unreadable or invalid file is an error (its message names the file).
+    /// The models a binary serves for an FMU whose resource directory is `dir`: the mechanism
+    /// of its [`MECHANISM_FILE`] (an FMU made from a user's mechanism file), else the built-in
+    /// one its [`MODEL_FILE`] names, else (no directory, or neither file) every built-in model.
+    /// An unreadable or invalid file is an error whose message names the file.
     pub fn from_resources(dir: Option<&std::path::Path>) -> Result<Vec<Served>, String> {
         let Some(dir) = dir else {
             return Ok(Self::all());
         };
+        let mech_path = dir.join(MECHANISM_FILE);
+        if let Some(bytes) = read_bounded(&mech_path, file::MAX_FILE_BYTES as u64)? {
+            let origin = format!("resources/{MECHANISM_FILE}");
+            let f = file::parse_bytes(&bytes, &origin).map_err(|e| e.to_string())?;
+            f.build_for_motion().map_err(|e| e.to_string())?;
+            let m = Mechanism::from_file(&f, catalogue::content_digest(&bytes));
+            return Ok(vec![Served::Mechanism(Box::new(m))]);
+        }
         let path = dir.join(MODEL_FILE);
-        let file = match std::fs::File::open(&path) {
-            Ok(f) => f,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Self::all()),
-            Err(e) => return Err(format!("{}: {e}", path.display())),
+        let Some(bytes) = read_bounded(&path, MODEL_FILE_MAX_BYTES)? else {
+            return Ok(Self::all());
         };
-        let mut text = String::new();
-        std::io::Read::read_to_string(
-            &mut std::io::Read::take(file, MODEL_FILE_MAX_BYTES),
-            &mut text,
-        )
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = String::from_utf8_lossy(&bytes);
         let m: ModelFile =
             toml::from_str(&text).map_err(|e| format!("{}: {}", path.display(), one_line(&e)))?;
         let served = match (m.model.as_str(), m.sides) {
@@ -287,7 +294,8 @@ impl Served {
         Ok(vec![served])
     }
 
-    /// The text of the [`MODEL_FILE`] that makes a binary serve this model.
+    /// The text of the [`MODEL_FILE`] that makes a binary serve this built-in model (a
+    /// mechanism file's FMU carries its [`MECHANISM_FILE`] instead).
     pub fn model_file(&self) -> String {
         let m = match self {
             Served::Bus => ModelFile {
@@ -378,6 +386,26 @@ impl Table {
             )),
         }
     }
+}
+
+/// The contents of `path`, `None` if it does not exist; an error if it cannot be read or has
+/// more than `limit` bytes (at most `limit + 1` bytes are read).
+fn read_bounded(path: &std::path::Path, limit: u64) -> Result<Option<Vec<u8>>, String> {
+    let f = match std::fs::File::open(path) {
+        Ok(f) => f,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(format!("{}: {e}", path.display())),
+    };
+    let mut bytes = Vec::new();
+    std::io::Read::read_to_end(&mut std::io::Read::take(f, limit + 1), &mut bytes)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    if bytes.len() as u64 > limit {
+        return Err(format!(
+            "{}: larger than the {limit} bytes this file may have",
+            path.display()
+        ));
+    }
+    Ok(Some(bytes))
 }
 
 /// A TOML error on one line.

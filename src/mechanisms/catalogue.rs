@@ -9,10 +9,11 @@
 //! - The built-ins, registered in [`MechanismKind`]: each is one file of [`super`] (parameters,
 //!   builder, and a `catalogue` function returning its [`Mechanism`]) plus one arm in
 //!   [`MechanismKind::mechanism`].
-//! - A user's mechanism file (SPEC §5), through [`Mechanism::from_assembly`]: an
-//!   [`Assembly`] placed by loop closure, parameters `g[1..3]`, no deployment measures.
+//! - A user's mechanism file (SPEC §5), through [`Mechanism::from_file`]: an [`Assembly`]
+//!   placed by loop closure, parameters `g[1..3]`, no deployment measures.
 
 use super::assembly::{self, Assembly};
+use super::file::{self, MechanismFile};
 use super::params::{ParamSpec, Parameters};
 use super::{double_hoop, sle3};
 use crate::kinematics::{self, Evaluator};
@@ -281,26 +282,36 @@ impl Mechanism {
         (self.builder)(values)
     }
 
-    /// A user's mechanism (SPEC §5): `assembly` placed by loop closure, its default scenario a
-    /// cycloidal rest-to-rest motion from `assembly.drive_angle` to `to` in `duration` s, and
-    /// `digest` the content digest of the file it was read from.
-    pub fn from_assembly(assembly: Assembly, to: f64, duration: f64, digest: String) -> Self {
-        let a = Arc::new(assembly);
+    /// A user's mechanism (SPEC §5) from its checked file: the assembly placed by loop closure,
+    /// parameters `g[1..3]` (starting at the file's gravity), the default scenario the file's
+    /// (its default experiment stops one communication step early when the scenario ends at an
+    /// end of the drive range, which is not an admissible configuration), no deployment
+    /// measures. `digest` identifies the file's content ([`content_digest`]); it enters the
+    /// description, so the FMU's GUID covers the file.
+    pub fn from_file(file: &MechanismFile, digest: String) -> Self {
+        let a = Arc::new(file.assembly().clone());
+        let scenario = *file.scenario();
         let from = a.drive_angle;
         let (min, max) = (a.min, a.max);
         let params = FileParams { g: a.gravity }.specs_with_defaults();
-        let sketch = assembly_sketch(&a);
+        let step = scenario.duration / FILE_EXPERIMENT_STEPS as f64;
+        let stop = if file.ends_at_stop() {
+            scenario.duration - step
+        } else {
+            scenario.duration
+        };
+        let drive = a
+            .joints
+            .get(a.drive.index())
+            .map_or("?", |j| j.name.as_str());
         let decl = MechanismDecl {
             model_identifier: a.name.clone(),
             description: format!(
-                "Mechanism {} from a mechanism file ({} bodies, {} revolute joints, drive {}; \
-                 file digest {digest}), motion-driven inverse dynamics by screw theory",
+                "{} from a mechanism file ({} bodies, {} revolute joints, drive {drive}; file \
+                 digest {digest}), motion-driven inverse dynamics by screw theory",
                 a.name,
                 a.bodies.len(),
                 a.joints.len(),
-                a.joints
-                    .get(a.drive.index())
-                    .map_or("?", |j| j.name.as_str()),
             ),
             params,
             body_names: a.bodies.iter().map(|b| b.name.clone()).collect(),
@@ -308,8 +319,8 @@ impl Mechanism {
             drive_symbol: "q".into(),
             drive_limits: (min, max),
             drive_range_doc: format!("({min}, {max}) rad"),
-            experiment: (0.0, duration, duration / 100.0),
-            sketch,
+            experiment: (0.0, stop, step),
+            sketch: assembly_sketch(&a),
             measures: Vec::new(),
             stops: StopDecl {
                 folded_default: min,
@@ -332,7 +343,7 @@ impl Mechanism {
         let build_from = Arc::clone(&a);
         let mut m = Self::new(
             decl,
-            move |t| cycloidal(from, to, duration, t),
+            move |t| file::cycloid(from, scenario.to, scenario.duration, t),
             move |values| {
                 let mut a = (*build_from).clone();
                 a.gravity = FileParams::default()
@@ -354,6 +365,28 @@ impl Mechanism {
     }
 }
 
+/// Communication steps of a mechanism file's default experiment.
+pub const FILE_EXPERIMENT_STEPS: usize = 100;
+
+/// A content digest of a file: its 128-bit FNV-1a hash (two 64-bit FNV-1a with different
+/// offsets, as the GUID of a description) in hexadecimal.
+pub fn content_digest(bytes: &[u8]) -> String {
+    format!("{:032x}", fnv1a_128(bytes))
+}
+
+/// The 128-bit FNV-1a hash used for GUIDs and content digests.
+pub fn fnv1a_128(bytes: &[u8]) -> u128 {
+    let fnv = |offset: u64| {
+        let mut h = offset;
+        for &b in bytes {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        h
+    };
+    (u128::from(fnv(0xcbf2_9ce4_8422_2325)) << 64) | u128::from(fnv(0x6c62_272e_07bb_0142))
+}
+
 crate::parameters! {
     /// The parameters of a mechanism file's FMU (SPEC §5): gravity, starting at the file's.
     #[derive(Clone, Copy, Debug, PartialEq)]
@@ -361,22 +394,6 @@ crate::parameters! {
         /// Gravity
         pub g: Vector3<f64> = Vector3::zeros() => ("g", "m/s2", None, None, Gravity),
     }
-}
-
-/// A cycloidal rest-to-rest motion from `from` to `to` in `duration` s (held outside
-/// `[0, duration]`): `q = from + (to − from)(τ − sin(2πτ)/(2π))`, `τ = t/duration`. Returns
-/// `(q, q̇, q̈)`.
-pub fn cycloidal(from: f64, to: f64, duration: f64, t: f64) -> (f64, f64, f64) {
-    use std::f64::consts::TAU;
-    let tau = (t / duration).clamp(0.0, 1.0);
-    let d = to - from;
-    let q = from + d * (tau - (TAU * tau).sin() / TAU);
-    if !(0.0..=duration).contains(&t) {
-        return (q, 0.0, 0.0);
-    }
-    let qd = d / duration * (1.0 - (TAU * tau).cos());
-    let qdd = d / (duration * duration) * TAU * (TAU * tau).sin();
-    (q, qd, qdd)
 }
 
 /// A text sketch of an assembly for its documentation: its bodies and joints.

@@ -269,7 +269,12 @@ fn charts(f: &MechanismFile, samples: &[Sample]) -> Vec<(String, Chart)> {
             chart(
                 format!("{name}: drive torque at joint {drive}"),
                 "torque T (N·m)",
-                vec![curve(&format!("T_{{{drive}}}"), 0, Dash::Solid, series(|s| s.torque))],
+                vec![curve(
+                    &format!("T_{{{drive}}}"),
+                    0,
+                    Dash::Solid,
+                    series(|s| s.torque),
+                )],
             ),
         ),
         (
@@ -336,7 +341,12 @@ pub fn deploy(path: &Path, out: &Path) -> Result<String, CliError> {
     Ok(deploy_summary(&f, &model, &samples, &written))
 }
 
-fn deploy_summary(f: &MechanismFile, model: &Model, samples: &[Sample], written: &[String]) -> String {
+fn deploy_summary(
+    f: &MechanismFile,
+    model: &Model,
+    samples: &[Sample],
+    written: &[String],
+) -> String {
     let a = f.assembly();
     let sc = f.scenario();
     let mut s = String::new();

@@ -123,7 +123,9 @@ pub enum FileError {
         expected: &'static str,
     },
     /// A name that is not `[A-Za-z_][A-Za-z0-9_]*`.
-    #[error("{at}: invalid {what} name {name:?}: expected a letter or '_' followed by letters, digits or '_'")]
+    #[error(
+        "{at}: invalid {what} name {name:?}: expected a letter or '_' followed by letters, digits or '_'"
+    )]
     InvalidName {
         /// Where.
         at: Location,
@@ -133,7 +135,9 @@ pub enum FileError {
         name: String,
     },
     /// Two bodies or joints with one name.
-    #[error("{at}: {what} name '{name}' is used twice (first by the {first_what} {first}); names of bodies and joints are unique")]
+    #[error(
+        "{at}: {what} name '{name}' is used twice (first by the {first_what} {first}); names of bodies and joints are unique"
+    )]
     DuplicateName {
         /// The second use.
         at: Location,
@@ -159,7 +163,9 @@ pub enum FileError {
         name: String,
     },
     /// A joint between a body and itself.
-    #[error("{at}: joint '{joint}' joins body '{body}' to itself; a joint joins two different bodies")]
+    #[error(
+        "{at}: joint '{joint}' joins body '{body}' to itself; a joint joins two different bodies"
+    )]
     SameBody {
         /// Where.
         at: Location,
@@ -189,7 +195,9 @@ pub enum FileError {
         value: f64,
     },
     /// A number larger in magnitude than [`super::MAX_MAGNITUDE`].
-    #[error("{at}: {key}{context} = {value:e} is out of range: every number must be at most {limit:e} in magnitude")]
+    #[error(
+        "{at}: {key}{context} = {value:e} is out of range: every number must be at most {limit:e} in magnitude"
+    )]
     Magnitude {
         /// Where.
         at: Location,
@@ -215,7 +223,9 @@ pub enum FileError {
         expected: &'static str,
     },
     /// An inertia tensor that is not positive semi-definite.
-    #[error("{at}: the inertia of body '{body}' is not positive semi-definite (eigenvalue {eigenvalue:e} kg·m²); expected [I_xx, I_yy, I_zz, I_xy, I_yz, I_zx] of a symmetric positive semi-definite tensor about the centre of mass")]
+    #[error(
+        "{at}: the inertia of body '{body}' is not positive semi-definite (eigenvalue {eigenvalue:e} kg·m²); expected [I_xx, I_yy, I_zz, I_xy, I_yz, I_zx] of a symmetric positive semi-definite tensor about the centre of mass"
+    )]
     Inertia {
         /// Where.
         at: Location,
@@ -233,7 +243,9 @@ pub enum FileError {
         body: String,
     },
     /// A body with no chain of joints to the fixed body.
-    #[error("{at}: body '{body}' is not connected to the fixed body '{fixed}' by any chain of joints")]
+    #[error(
+        "{at}: body '{body}' is not connected to the fixed body '{fixed}' by any chain of joints"
+    )]
     Disconnected {
         /// Where.
         at: Location,
@@ -243,7 +255,9 @@ pub enum FileError {
         fixed: String,
     },
     /// `min < angle < max` does not hold.
-    #[error("{at}: drive.min < drive.angle < drive.max does not hold: min = {min}, angle = {angle}, max = {max} (rad)")]
+    #[error(
+        "{at}: drive.min < drive.angle < drive.max does not hold: min = {min}, angle = {angle}, max = {max} (rad)"
+    )]
     DriveRange {
         /// Where.
         at: Location,
@@ -267,7 +281,9 @@ pub enum FileError {
         expected: String,
     },
     /// More bodies or joints than the limits allow.
-    #[error("{at}: the file has {count} {what}; a mechanism file may have at most {limit} (and at least {least})")]
+    #[error(
+        "{at}: the file has {count} {what}; a mechanism file may have at most {limit} (and at least {least})"
+    )]
     Count {
         /// The file.
         at: Location,

@@ -617,7 +617,11 @@ fn check(a: &Assembly, s: &Scenario, src: &Source) -> Result<(), FileError> {
                 at: src.loc(Item::Mass(k)),
                 body: b.name.clone(),
                 mass: b.mass,
-                expected: if is_fixed { ">= 0 (the fixed body)" } else { "> 0" },
+                expected: if is_fixed {
+                    ">= 0 (the fixed body)"
+                } else {
+                    "> 0"
+                },
             });
         }
         if m != &m.transpose() {

@@ -200,7 +200,12 @@ impl Reader<'_> {
 
     fn convert(mut self, raw: RawFile) -> Result<(MechanismFile, Spans), FileError> {
         let name = raw.name.ok_or_else(|| {
-            self.missing(None, "name", String::new(), "the mechanism's name (its FMU's modelIdentifier)")
+            self.missing(
+                None,
+                "name",
+                String::new(),
+                "the mechanism's name (its FMU's modelIdentifier)",
+            )
         })?;
         self.spans.name = Some(name.span().start);
         let fixed = raw.fixed.ok_or_else(|| {
@@ -210,21 +215,32 @@ impl Reader<'_> {
         let gravity = match raw.gravity {
             None => Vector3::zeros(),
             Some(g) => {
-                let (g, offsets) = self.numbers::<3>(g, "gravity", "", "3 numbers [x, y, z] (m/s²)")?;
+                let (g, offsets) =
+                    self.numbers::<3>(g, "gravity", "", "3 numbers [x, y, z] (m/s²)")?;
                 self.spans.gravity = offsets;
                 Vector3::from(g)
             }
         };
         let drive = raw.drive.ok_or_else(|| {
-            self.missing(None, "drive", String::new(), "a [drive] table with joint, angle, min and max")
+            self.missing(
+                None,
+                "drive",
+                String::new(),
+                "a [drive] table with joint, angle, min and max",
+            )
         })?;
         self.spans.drive = Some(drive.span().start);
         let raw_bodies = raw.body.ok_or_else(|| {
-            self.missing(None, "body", String::new(), "[[body]] tables, the fixed body's among them")
+            self.missing(
+                None,
+                "body",
+                String::new(),
+                "[[body]] tables, the fixed body's among them",
+            )
         })?;
-        let raw_joints = raw.joint.ok_or_else(|| {
-            self.missing(None, "joint", String::new(), "[[joint]] tables")
-        })?;
+        let raw_joints = raw
+            .joint
+            .ok_or_else(|| self.missing(None, "joint", String::new(), "[[joint]] tables"))?;
         // Limits before any work per body or joint.
         let (nb, nj) = (raw_bodies.get_ref().len(), raw_joints.get_ref().len());
         for (what, count, limit, least) in [
@@ -287,10 +303,18 @@ impl Reader<'_> {
         let d = drive.into_inner();
         let ctx = || String::new();
         let dj = d.joint.ok_or_else(|| {
-            self.missing(Some(drive_span), "drive.joint", ctx(), "the name of the driven joint")
+            self.missing(
+                Some(drive_span),
+                "drive.joint",
+                ctx(),
+                "the name of the driven joint",
+            )
         })?;
         self.spans.drive_joint = Some(dj.span().start);
-        let Some(drive_k) = joints.iter().position(|j: &AssemblyJoint| &j.name == dj.get_ref()) else {
+        let Some(drive_k) = joints
+            .iter()
+            .position(|j: &AssemblyJoint| &j.name == dj.get_ref())
+        else {
             return Err(FileError::UnknownName {
                 at: self.at(dj.span().start),
                 key: "drive.joint".into(),
@@ -298,14 +322,33 @@ impl Reader<'_> {
                 name: dj.into_inner(),
             });
         };
-        let mut angle_of = |v: Option<Spanned<f64>>, key: &str, expected: &'static str, slot: fn(&mut Spans) -> &mut Option<usize>| {
-            let v = v.ok_or_else(|| self.missing(Some(drive_span), key, String::new(), expected))?;
+        let mut angle_of = |v: Option<Spanned<f64>>,
+                            key: &str,
+                            expected: &'static str,
+                            slot: fn(&mut Spans) -> &mut Option<usize>| {
+            let v =
+                v.ok_or_else(|| self.missing(Some(drive_span), key, String::new(), expected))?;
             *slot(&mut self.spans) = Some(v.span().start);
             Ok::<f64, FileError>(v.into_inner())
         };
-        let angle = angle_of(d.angle, "drive.angle", "the drive angle (rad) of the described configuration", |s| &mut s.angle)?;
-        let min = angle_of(d.min, "drive.min", "the smallest admissible drive angle (rad), excluded", |s| &mut s.min)?;
-        let max = angle_of(d.max, "drive.max", "the largest admissible drive angle (rad), excluded", |s| &mut s.max)?;
+        let angle = angle_of(
+            d.angle,
+            "drive.angle",
+            "the drive angle (rad) of the described configuration",
+            |s| &mut s.angle,
+        )?;
+        let min = angle_of(
+            d.min,
+            "drive.min",
+            "the smallest admissible drive angle (rad), excluded",
+            |s| &mut s.min,
+        )?;
+        let max = angle_of(
+            d.max,
+            "drive.max",
+            "the largest admissible drive angle (rad), excluded",
+            |s| &mut s.max,
+        )?;
 
         let mut scenario = Scenario {
             to: max,
@@ -344,14 +387,26 @@ impl Reader<'_> {
         Ok((file, self.spans))
     }
 
-    fn body(&mut self, k: usize, b: Spanned<RawBody>, fixed: bool) -> Result<AssemblyBody, FileError> {
+    fn body(
+        &mut self,
+        k: usize,
+        b: Spanned<RawBody>,
+        fixed: bool,
+    ) -> Result<AssemblyBody, FileError> {
         let table = b.span().start;
         let b = b.into_inner();
         let name = b.name.map(Spanned::into_inner).unwrap_or_default();
         let ctx = format!(" of body '{name}'");
         let (origin, text) = (self.origin, self.text);
         let missing = |key: &str, expected| {
-            missing(origin, text, Some(table), key, format!(" in body '{name}'"), expected)
+            missing(
+                origin,
+                text,
+                Some(table),
+                key,
+                format!(" in body '{name}'"),
+                expected,
+            )
         };
         let mass = match b.mass {
             Some(m) => {
@@ -368,7 +423,12 @@ impl Reader<'_> {
                 Point3::from(c)
             }
             None if fixed => Point3::origin(),
-            None => return Err(missing("com", "the centre of mass [x, y, z] in m, world frame")),
+            None => {
+                return Err(missing(
+                    "com",
+                    "the centre of mass [x, y, z] in m, world frame",
+                ));
+            }
         };
         let inertia = match b.inertia {
             Some(i) => {
@@ -423,7 +483,14 @@ impl Reader<'_> {
         let ctx = format!(" of joint '{name}'");
         let (origin, text) = (self.origin, self.text);
         let missing = |key: &str, expected| {
-            missing(origin, text, Some(table), key, format!(" in joint '{name}'"), expected)
+            missing(
+                origin,
+                text,
+                Some(table),
+                key,
+                format!(" in joint '{name}'"),
+                expected,
+            )
         };
         let Some(bodies) = j.bodies else {
             return Err(missing(
@@ -459,14 +526,21 @@ impl Reader<'_> {
             }
         }
         let Some(point) = j.point else {
-            return Err(missing("point", "a point [x, y, z] on the axis, in m, world frame"));
+            return Err(missing(
+                "point",
+                "a point [x, y, z] on the axis, in m, world frame",
+            ));
         };
         let (point, o) = self.numbers::<3>(point, "point", &ctx, "3 numbers [x, y, z] (m)")?;
         self.spans.joints[k].point = o;
         let Some(axis) = j.axis else {
-            return Err(missing("axis", "the axis direction [x, y, z], any length > 0"));
+            return Err(missing(
+                "axis",
+                "the axis direction [x, y, z], any length > 0",
+            ));
         };
-        let (axis, o) = self.numbers::<3>(axis, "axis", &ctx, "3 numbers [x, y, z], a direction")?;
+        let (axis, o) =
+            self.numbers::<3>(axis, "axis", &ctx, "3 numbers [x, y, z], a direction")?;
         self.spans.joints[k].axis = o;
         let src = Source::Text {
             origin: self.origin,
@@ -474,7 +548,13 @@ impl Reader<'_> {
             spans: &self.spans,
         };
         for (c, x) in axis.iter().enumerate() {
-            finite(&src, Item::Axis(k, c), *x, format!("axis[{c}]"), ctx.clone())?;
+            finite(
+                &src,
+                Item::Axis(k, c),
+                *x,
+                format!("axis[{c}]"),
+                ctx.clone(),
+            )?;
         }
         let Some(axis) = unit_axis(Vector3::from(axis)) else {
             return Err(FileError::ZeroAxis {
