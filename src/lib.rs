@@ -12,7 +12,7 @@
 //! let model = sle3::build(&sle3::TripleSleParams::default()).unwrap();
 //! let mut data = Data::new(&model);
 //! kinematics::update(&model, &mut data, 0.5).unwrap();
-//! let report = kinematics::mobility(&model, &data, 0.5);
+//! let report = kinematics::mobility(&model, &data, 0.5).unwrap();
 //! assert_eq!((report.rank, report.dof), (14, 1));
 //! let torque = dynamics::inverse_dynamics(&model, &data, 0.3, 0.1);
 //! assert!(torque.is_finite());

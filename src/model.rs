@@ -1,14 +1,22 @@
 //! The immutable [`Model`] of a mechanism and its [`Data`] workspace (the Pinocchio split).
 //!
 //! A model is the graph (bodies, joints, fixed body, drive joint, loops), the mass properties,
-//! gravity, and the mechanism's closed-form [`Geometry`]: for a drive angle `q` it places every
-//! body (pose of its centre-of-mass frame) and every joint axis, in the world frame.
+//! gravity, and how the mechanism is placed at a drive angle `q` (every body's centre-of-mass
+//! frame and every joint axis, in the world frame), its [`Placer`]: either a closed-form
+//! [`Geometry`] (the built-in mechanisms) or a [`LoopClosure`], the described configuration and
+//! the continuation anchors that [`crate::kinematics::closure`] solves the loop-closure equations
+//! from (any mechanism, e.g. from a mechanism file).
 //! Everything that changes with the configuration lives in [`Data`].
 
 use crate::graph::{Body, BodyId, GraphError, Joint, JointId, Topology};
 use crate::screw::{SpatialInertia, Twist};
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 use std::fmt;
+
+mod closure;
+
+pub(crate) use closure::{AnchorRef, Anchors};
+pub use closure::{ClosureError, LoopClosure, Stop};
 
 /// A joint axis at the current configuration, world frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -42,6 +50,16 @@ pub struct Placement {
 pub trait Geometry: Send + Sync + fmt::Debug {
     /// Fills `out` (already sized to the model) for drive angle `q` (rad).
     fn place(&self, q: f64, out: &mut Placement);
+}
+
+/// How a model is placed at a drive angle: see [`crate::kinematics::place`].
+#[derive(Debug)]
+pub enum Placer {
+    /// A closed-form position analysis: infallible, stateless.
+    ClosedForm(Box<dyn Geometry>),
+    /// Loop closure from the described configuration ([`crate::kinematics::closure`]):
+    /// fallible, deterministic.
+    Closure(Box<LoopClosure>),
 }
 
 /// The admissible drive angles: the open interval `(min, max)`, or `(min, max]` when `max` is a
@@ -113,7 +131,7 @@ pub struct Model {
     /// A characteristic length (m) used to scale the linear rows of the constraint matrix so
     /// that they weigh like the angular rows.
     pub length_scale: f64,
-    geometry: Box<dyn Geometry>,
+    placer: Placer,
 }
 
 impl Model {
@@ -130,7 +148,48 @@ impl Model {
         length_scale: f64,
         geometry: Box<dyn Geometry>,
     ) -> Result<Self, BuildError> {
+        Self::with_placer(
+            name,
+            bodies,
+            joints,
+            fixed,
+            drive,
+            gravity,
+            drive_range,
+            length_scale,
+            Placer::ClosedForm(geometry),
+        )
+    }
+
+    /// [`Model::new`] with any [`Placer`]. Rejects a fixed body or drive joint that does not
+    /// exist and a malformed graph.
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_placer(
+        name: impl Into<String>,
+        bodies: Vec<Body>,
+        joints: Vec<Joint>,
+        fixed: BodyId,
+        drive: JointId,
+        gravity: Vector3<f64>,
+        drive_range: DriveRange,
+        length_scale: f64,
+        placer: Placer,
+    ) -> Result<Self, BuildError> {
         let names: Vec<String> = bodies.iter().map(|b| b.name.clone()).collect();
+        if fixed.index() >= bodies.len() {
+            return Err(BuildError::Parameter {
+                name: "fixed",
+                value: fixed.0 as f64,
+                reason: format!("there are only {} bodies", bodies.len()),
+            });
+        }
+        if drive.index() >= joints.len() {
+            return Err(BuildError::Parameter {
+                name: "drive",
+                value: drive.0 as f64,
+                reason: format!("there are only {} joints", joints.len()),
+            });
+        }
         let topology = Topology::new(&names, &joints, fixed)?;
         Ok(Self {
             name: name.into(),
@@ -142,8 +201,27 @@ impl Model {
             topology,
             drive_range,
             length_scale,
-            geometry,
+            placer,
         })
+    }
+
+    /// How the model is placed.
+    pub fn placer(&self) -> &Placer {
+        &self.placer
+    }
+
+    /// The loop-closure data, if the model is placed by loop closure.
+    pub fn loop_closure(&self) -> Option<&LoopClosure> {
+        match &self.placer {
+            Placer::Closure(c) => Some(c),
+            Placer::ClosedForm(_) => None,
+        }
+    }
+
+    /// Replaces the loop-closure data while the model is being built (the continuation needs
+    /// the model to compute its anchors).
+    pub(crate) fn set_loop_closure(&mut self, closure: LoopClosure) {
+        self.placer = Placer::Closure(Box::new(closure));
     }
 
     /// Number of bodies, the fixed one included.
@@ -154,13 +232,6 @@ impl Model {
     /// Number of joints.
     pub fn njoints(&self) -> usize {
         self.joints.len()
-    }
-
-    /// Places the mechanism at drive angle `q` (no range check: see [`DriveRange::contains`]).
-    pub fn place(&self, q: f64, out: &mut Placement) {
-        out.poses.resize(self.nbodies(), Isometry3::identity());
-        out.joints.resize(self.njoints(), JointPlacement::default());
-        self.geometry.place(q, out);
     }
 
     /// Finds a body by name.
@@ -214,13 +285,26 @@ pub struct Data {
     /// Largest loop-closure residual of the velocity solution (rad/s and m/s per unit rate,
     /// linear rows scaled by the model's length scale).
     pub closure_residual: f64,
+    /// Largest loop-closure residual of the placement (rad and m: each cut joint's rotation and
+    /// position mismatch) for a model placed by loop closure; 0 for a closed-form one.
+    pub position_residual: f64,
+    /// Newton iterations the last loop-closure placement took (0 for a closed-form model).
+    pub closure_iterations: usize,
     pub(crate) work: crate::kinematics::Workspace,
+    pub(crate) closure: crate::kinematics::closure::Work,
 }
 
 impl Data {
     /// The solver this workspace's [`crate::kinematics::update`] uses (never `Auto`).
     pub fn solver(&self) -> crate::kinematics::Solver {
         self.work.kind()
+    }
+
+    /// For a model placed by loop closure, every joint's angle (rad) from the described
+    /// configuration at the last placement (the drive's is `q − drive_angle`); empty for a
+    /// closed-form model.
+    pub fn joint_angles(&self) -> &[f64] {
+        self.closure.theta()
     }
 }
 
@@ -234,6 +318,8 @@ impl Data {
     pub fn with_solver(model: &Model, solver: crate::kinematics::Solver) -> Self {
         let nb = model.nbodies();
         let nj = model.njoints();
+        let work = crate::kinematics::Workspace::new(model, solver);
+        let closure = crate::kinematics::closure::Work::new(model, &work);
         Self {
             q: f64::NAN,
             placement: Placement {
@@ -254,7 +340,10 @@ impl Data {
             jacobians: vec![Twist::zero(); nb],
             kappa: vec![Twist::zero(); nb],
             closure_residual: 0.0,
-            work: crate::kinematics::Workspace::new(model, solver),
+            position_residual: 0.0,
+            closure_iterations: 0,
+            work,
+            closure,
         }
     }
 }

@@ -1080,7 +1080,7 @@ impl Simulation {
             }
             .into());
         }
-        let mobility = kinematics::mobility(&model, &data, q0);
+        let mobility = kinematics::mobility(&model, &data, q0)?;
         data.q = f64::NAN;
         let mut sim = Self {
             model,

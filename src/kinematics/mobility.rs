@@ -1,6 +1,6 @@
 //! Mobility from the rank of the screw constraint matrix.
 
-use super::constraint_matrix;
+use super::{KinematicsError, constraint_matrix};
 use crate::model::{Data, Model};
 use crate::screw::Twist;
 
@@ -62,17 +62,22 @@ pub enum RankMethod {
 pub const AUTO_SVD_MAX_JOINTS: usize = 400;
 
 /// Rank, mobility and redundancy at drive angle `q` alone (no singularity check), with the
-/// rank method chosen by size ([`RankMethod::Auto`]).
-pub fn mobility_at(model: &Model, q: f64) -> MobilityReport {
+/// rank method chosen by size ([`RankMethod::Auto`]). Fails only where a model placed by loop
+/// closure cannot be placed ([`super::place`]).
+pub fn mobility_at(model: &Model, q: f64) -> Result<MobilityReport, KinematicsError> {
     mobility_at_with(model, q, RankMethod::Auto)
 }
 
 /// [`mobility_at`] with an explicit rank method. For the sparse QR, `sigma_gap` holds the
 /// smallest accepted pivot and the largest dropped column norm relative to the largest column
 /// norm (estimates of the same gap).
-pub fn mobility_at_with(model: &Model, q: f64, method: RankMethod) -> MobilityReport {
+pub fn mobility_at_with(
+    model: &Model,
+    q: f64,
+    method: RankMethod,
+) -> Result<MobilityReport, KinematicsError> {
     let mut placement = crate::model::Placement::default();
-    model.place(q, &mut placement);
+    super::place(model, q, &mut placement)?;
     let screws: Vec<Twist> = placement
         .joints
         .iter()
@@ -109,7 +114,7 @@ pub fn mobility_at_with(model: &Model, q: f64, method: RankMethod) -> MobilityRe
     };
     let loops = model.topology.loops.len();
     let dof = cols - rank;
-    MobilityReport {
+    Ok(MobilityReport {
         name: model.name.clone(),
         q,
         bodies: model.nbodies(),
@@ -125,28 +130,35 @@ pub fn mobility_at_with(model: &Model, q: f64, method: RankMethod) -> MobilityRe
         regular_dof: dof,
         regular_q: q,
         method,
-    }
+    })
 }
 
 /// The mobility report at `q`, flagged singular when a nearby configuration (a step of
 /// 1e-3 of the drive range into its interior) has a higher rank; the report then carries the
-/// nearby configuration's mobility as `regular_dof`.
-pub fn mobility(model: &Model, data: &Data, q: f64) -> MobilityReport {
+/// nearby configuration's mobility as `regular_dof`. Fails only where a model placed by loop
+/// closure cannot be placed at `q` (a nearby configuration that cannot be placed is skipped).
+pub fn mobility(model: &Model, data: &Data, q: f64) -> Result<MobilityReport, KinematicsError> {
     mobility_with(model, data, q, RankMethod::Auto)
 }
 
 /// [`mobility`] with an explicit rank method.
-pub fn mobility_with(model: &Model, _data: &Data, q: f64, method: RankMethod) -> MobilityReport {
-    let mut report = mobility_at_with(model, q, method);
+pub fn mobility_with(
+    model: &Model,
+    _data: &Data,
+    q: f64,
+    method: RankMethod,
+) -> Result<MobilityReport, KinematicsError> {
+    let mut report = mobility_at_with(model, q, method)?;
     let range = &model.drive_range;
     let delta = 1e-3 * (range.max - range.min);
     let mut best: Option<MobilityReport> = None;
     for probe in [q - delta, q + delta] {
-        if probe > range.min && probe < range.max {
-            let r = mobility_at_with(model, probe, method);
-            if best.as_ref().is_none_or(|b| r.rank > b.rank) {
-                best = Some(r);
-            }
+        if probe > range.min
+            && probe < range.max
+            && let Ok(r) = mobility_at_with(model, probe, method)
+            && best.as_ref().is_none_or(|b| r.rank > b.rank)
+        {
+            best = Some(r);
         }
     }
     if let Some(b) = best
@@ -156,7 +168,7 @@ pub fn mobility_with(model: &Model, _data: &Data, q: f64, method: RankMethod) ->
         report.regular_dof = b.dof;
         report.regular_q = b.q;
     }
-    report
+    Ok(report)
 }
 
 impl std::fmt::Display for MobilityReport {

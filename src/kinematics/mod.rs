@@ -1,7 +1,8 @@
 //! Velocity and acceleration analysis from the screw constraint matrix of the loops.
 //!
 //! [`update`] brings a [`Data`] to a drive angle `q`: it places the mechanism (the mechanism's
-//! closed form), forms every joint's unit twist, assembles the screw constraint matrix `A` of the
+//! closed form, or loop closure by [`closure`] for a mechanism described at one configuration),
+//! forms every joint's unit twist, assembles the screw constraint matrix `A` of the
 //! independent loops (`Σ sign_j q̇_j $_j = 0` per loop, paper 2 Eqs. 14–18, paper 1 Eqs. 3, 7,
 //! 10), and solves it for the joint rates per unit drive rate, the body Jacobians (paper 1,
 //! Eq. 31), and the velocity-product (Lie bracket) terms of the accelerations (paper 1
@@ -14,6 +15,7 @@
 //! Here `V̇_b` is the derivative of the body's spatial twist (the papers' screw acceleration ε);
 //! [`com_acceleration`] turns it into the linear acceleration of a point (paper 1, Eq. 27).
 
+pub mod closure;
 mod constraints;
 mod mobility;
 mod solve;
@@ -78,10 +80,27 @@ impl Workspace {
             Workspace::Sparse(_) => Solver::SparseQr,
         }
     }
+
+    /// The reciprocal condition estimate of the last successful factorization: its smallest
+    /// pivot relative to the largest (dense) or to the largest column norm (sparse).
+    pub(crate) fn condition(&self) -> f64 {
+        match self {
+            Workspace::Dense(w) => w.condition(),
+            Workspace::Sparse(w) => w.gap.0,
+        }
+    }
+
+    /// The joint the last factorization found undetermined, or else the worst determined one.
+    pub(crate) fn weakest_joint(&self) -> Option<usize> {
+        match self {
+            Workspace::Dense(w) => w.weakest_joint(),
+            Workspace::Sparse(w) => w.weakest_joint(),
+        }
+    }
 }
 
 use crate::graph::BodyId;
-use crate::model::{Data, Model};
+use crate::model::{ClosureError, Data, Geometry, JointPlacement, Model, Placement, Placer};
 use crate::screw::{SpatialInertia, Twist};
 use nalgebra::Vector3;
 
@@ -116,6 +135,9 @@ pub enum KinematicsError {
     /// A mechanism-specific evaluator (a fast path) refused the request.
     #[error("{0}")]
     Evaluator(String),
+    /// The loop-closure placement failed ([`closure`]).
+    #[error(transparent)]
+    Closure(#[from] ClosureError),
 }
 
 /// A way to bring a [`Data`] to a drive angle: the general screw solve ([`GeneralPath`]) or a
@@ -136,7 +158,9 @@ impl Evaluator for GeneralPath {
 }
 
 /// Brings `data` to drive angle `q` (rad): placement, joint twists, rate ratios, Jacobians and
-/// velocity-product terms. Rejects a `q` outside the model's drive range.
+/// velocity-product terms. Rejects a `q` outside the model's drive range, and, for a model
+/// placed by loop closure, a drive angle where the closure fails ([`closure`]). Allocates
+/// nothing when it succeeds with the dense solver.
 pub fn update(model: &Model, data: &mut Data, q: f64) -> Result<(), KinematicsError> {
     let range = &model.drive_range;
     if !range.contains(q) {
@@ -146,27 +170,66 @@ pub fn update(model: &Model, data: &mut Data, q: f64) -> Result<(), KinematicsEr
             range: range.describe(),
         });
     }
-    place(model, data, q);
-    solve_rates(model, data)
+    match model.placer() {
+        Placer::ClosedForm(geometry) => {
+            place_closed_form(model, geometry.as_ref(), data, q);
+            solve_rates(model, data)
+        }
+        Placer::Closure(lc) => closure::update(model, lc, data, q),
+    }
+}
+
+/// Places the mechanism at drive angle `q` (rad) into `out`: the closed form, or loop closure
+/// (with a temporary workspace; prefer [`update`] in a loop). A closed form is not range
+/// checked; loop closure accepts `[min, max]` and fails as [`update`] does.
+pub fn place(model: &Model, q: f64, out: &mut Placement) -> Result<(), KinematicsError> {
+    match model.placer() {
+        Placer::ClosedForm(geometry) => {
+            out.poses
+                .resize(model.nbodies(), nalgebra::Isometry3::identity());
+            out.joints
+                .resize(model.njoints(), JointPlacement::default());
+            geometry.place(q, out);
+            Ok(())
+        }
+        Placer::Closure(lc) => {
+            let mut data = Data::new(model);
+            closure::place(model, lc, &mut data, q)?;
+            out.clone_from(&data.placement);
+            Ok(())
+        }
+    }
 }
 
 /// Places the mechanism at `q` and sets the joint twists and inertias, with every rate field
-/// zero: the state of a mechanism locked at rest at `q` (the double hoop's θ = φ). No range check.
-pub fn place_at_rest(model: &Model, data: &mut Data, q: f64) {
-    place(model, data, q);
+/// zero: the state of a mechanism locked at rest at `q` (the double hoop's θ = φ). No range check
+/// for a closed form.
+pub fn place_at_rest(model: &Model, data: &mut Data, q: f64) -> Result<(), KinematicsError> {
+    match model.placer() {
+        Placer::ClosedForm(geometry) => place_closed_form(model, geometry.as_ref(), data, q),
+        Placer::Closure(lc) => {
+            closure::place(model, lc, data, q)?;
+        }
+    }
     data.rate_ratios.fill(0.0);
     data.accel_bias.fill(0.0);
     data.jacobians.fill(Twist::zero());
     data.kappa.fill(Twist::zero());
     data.closure_residual = 0.0;
+    Ok(())
 }
 
-fn place(model: &Model, data: &mut Data, q: f64) {
+fn place_closed_form(model: &Model, geometry: &dyn Geometry, data: &mut Data, q: f64) {
     data.q = q;
-    model.place(q, &mut data.placement);
+    geometry.place(q, &mut data.placement);
     for (k, jp) in data.placement.joints.iter().enumerate() {
         data.screws[k] = Twist::revolute(&jp.axis, &jp.point);
     }
+    set_inertias(model, data);
+}
+
+/// Every body's spatial inertia in the world frame from its pose.
+fn set_inertias(model: &Model, data: &mut Data) {
     for (k, body) in model.bodies.iter().enumerate() {
         let pose = &data.placement.poses[k];
         let r = pose.rotation.to_rotation_matrix().into_inner();

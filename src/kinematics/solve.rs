@@ -43,6 +43,9 @@ pub struct Workspace {
     rhs: Vec<f64>,
     /// Scratch for column norms.
     norms: Vec<f64>,
+    /// After a failed factorization, the factored column found dependent; after a successful
+    /// one, the column of the smallest pivot.
+    weak: usize,
 }
 
 impl Workspace {
@@ -61,6 +64,7 @@ impl Workspace {
             unknown_joint: (0..model.njoints()).filter(|&j| j != drive).collect(),
             rhs: vec![0.0; rows],
             norms: vec![0.0; cols],
+            weak: 0,
         }
     }
 
@@ -131,6 +135,7 @@ impl Workspace {
                 first_pivot = norm;
             }
             if norm.is_nan() || norm <= PIVOT_TOLERANCE * first_pivot || norm == 0.0 {
+                self.weak = k;
                 return Err(SolveError { rank: k, needed: n });
             }
             // Householder reflector H = I − τ v vᵀ with v[k] = 1, mapping column k to (α, 0, …).
@@ -148,7 +153,37 @@ impl Workspace {
             colk[k] = alpha;
             reflect_columns(&colk[k + 1..], tau, k, m, rest, &mut self.norms[k + 1..n]);
         }
+        self.weak = (0..n)
+            .min_by(|&a, &b| self.rdiag[a].abs().total_cmp(&self.rdiag[b].abs()))
+            .unwrap_or(0);
         Ok(())
+    }
+
+    /// The smallest pivot of R relative to the largest after a successful [`Self::factor`]: an
+    /// estimate of the reciprocal condition number of `A_r` (1 without unknowns).
+    pub fn condition(&self) -> f64 {
+        let first = self.rdiag.first().map_or(0.0, |x| x.abs());
+        match self.rdiag.get(self.weak) {
+            Some(w) if first > 0.0 => w.abs() / first,
+            _ => 1.0,
+        }
+    }
+
+    /// The joint of the column the last factorization found dependent (after a failure) or of
+    /// its smallest pivot (after a success); `None` without unknowns.
+    pub fn weakest_joint(&self) -> Option<usize> {
+        self.perm.get(self.weak).map(|&c| self.unknown_joint[c])
+    }
+
+    /// Right-hand side of loop-closure corrections: `per_loop[l]` (a twist `[ω; v]` about the
+    /// origin) for fundamental loop `l`, linear rows divided by the length scale.
+    pub fn rhs_loops(&mut self, model: &Model, per_loop: &[[f64; 6]]) {
+        let inv_len = 1.0 / model.length_scale;
+        for (rhs, x) in self.rhs.chunks_exact_mut(6).zip(per_loop) {
+            for (r, (y, v)) in rhs.iter_mut().zip(x).enumerate() {
+                *y = v * if r < 3 { 1.0 } else { inv_len };
+            }
+        }
     }
 
     /// Right-hand side of the velocity equations per unit drive rate: `−A_drive`.

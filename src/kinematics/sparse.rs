@@ -92,6 +92,8 @@ pub struct SparseQr {
     block: Vec<f64>,
     /// Smallest accepted pivot and largest dropped column norm, relative to the largest column.
     pub gap: (f64, Option<f64>),
+    /// Column of the smallest accepted pivot.
+    min_col: usize,
 }
 
 /// The result of a factorization.
@@ -338,7 +340,10 @@ impl SparseQr {
                 };
                 if self.rset[k] && d > tol {
                     self.piv[k] = true;
-                    min_piv = min_piv.min(d);
+                    if d < min_piv {
+                        min_piv = d;
+                        self.min_col = k;
+                    }
                 } else {
                     self.dep.push(k);
                     if d > 0.0 {
@@ -562,6 +567,13 @@ impl SparseQr {
             out[model.drive.index()] = drive_value;
         }
         Ok(())
+    }
+
+    /// The joint of the first column the last factorization found dependent, or else of its
+    /// smallest pivot; `None` without columns.
+    pub fn weakest_joint(&self) -> Option<usize> {
+        let col = self.dep.first().copied().unwrap_or(self.min_col);
+        self.joint_of_col.get(col).copied()
     }
 
     /// The loops of the basis (joint, sign).
@@ -792,7 +804,7 @@ mod tests {
 
     fn screws_at(model: &Model, q: f64) -> Vec<Twist> {
         let mut pl = Placement::default();
-        model.place(q, &mut pl);
+        kinematics::place(model, q, &mut pl).unwrap();
         pl.joints
             .iter()
             .map(|j| Twist::revolute(&j.axis, &j.point))
@@ -837,7 +849,9 @@ mod tests {
             for q in qs {
                 let mut dense = Data::with_solver(model, Solver::DenseQr);
                 kinematics::update(model, &mut dense, q).unwrap();
-                let svd = kinematics::mobility_at_with(model, q, RankMethod::Svd).rank;
+                let svd = kinematics::mobility_at_with(model, q, RankMethod::Svd)
+                    .unwrap()
+                    .rank;
                 for limit in [Some(0), Some(12), Some(30), None] {
                     let screws = screws_at(model, q);
                     let mut qr = SparseQr::with_deferral(model, true, limit);

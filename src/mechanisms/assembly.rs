@@ -18,7 +18,7 @@
 //! loop closure.
 
 use crate::graph::{Body, BodyId, Joint, JointId};
-use crate::model::{BuildError, Data, DriveRange, Geometry, Model, Placement};
+use crate::model::{BuildError, Data, DriveRange, LoopClosure, Model, Placement, Placer};
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 
 /// One body of an [`Assembly`].
@@ -156,12 +156,24 @@ pub fn reference_placement(a: &Assembly) -> Placement {
     }
 }
 
-/// Builds the engine's model of an assembly. The body frames are those of
-/// [`reference_placement`].
+/// Most bodies an assembly may have (bounded work on any input, issue 14).
+pub const MAX_BODIES: usize = 4096;
+
+/// Most joints an assembly may have: the double hoop with N = 96 has 2592.
+pub const MAX_JOINTS: usize = 8192;
+
+/// Builds the engine's model of an assembly, placed at every drive angle by loop closure
+/// ([`crate::kinematics::closure`]): the continuation from the described configuration runs
+/// here, once. The body frames are those of [`reference_placement`], so each `Body::inertia_b`
+/// is the given world-axes inertia.
 ///
-/// NOTE: interim geometry: only the described configuration is placed exactly; every other
-/// drive angle also gets the described configuration. The loop-closure solver replaces it.
+/// Rejects what no mechanism can be: sizes above [`MAX_BODIES`] or [`MAX_JOINTS`], a
+/// non-finite number, a negative mass, a zero axis, `min < drive_angle < max` violated, a fixed
+/// body or drive joint that does not exist, a malformed graph. A mechanism that cannot move as
+/// described (DOF ≠ 1, a singular configuration) is built all the same, so that its mobility can
+/// be reported; [`crate::kinematics::update`] then refuses it with the reason.
 pub fn build(a: &Assembly) -> Result<Model, BuildError> {
+    validate(a)?;
     let bodies = a
         .bodies
         .iter()
@@ -180,7 +192,16 @@ pub fn build(a: &Assembly) -> Result<Model, BuildError> {
             child: j.child,
         })
         .collect();
-    Model::new(
+    let closure = LoopClosure::new(
+        a.joints
+            .iter()
+            .map(|j| Unit::new_normalize(j.axis.into_inner()))
+            .collect(),
+        a.joints.iter().map(|j| j.point).collect(),
+        a.bodies.iter().map(|b| b.com).collect(),
+        a.drive_angle,
+    );
+    let mut model = Model::with_placer(
         a.name.clone(),
         bodies,
         joints,
@@ -194,18 +215,93 @@ pub fn build(a: &Assembly) -> Result<Model, BuildError> {
             symbol: "q",
         },
         a.length_scale(),
-        Box::new(ReferenceOnly(reference_placement(a))),
-    )
+        Placer::Closure(Box::new(closure)),
+    )?;
+    crate::kinematics::closure::follow(&mut model);
+    Ok(model)
 }
 
-/// The interim geometry of [`build`].
-#[derive(Debug)]
-struct ReferenceOnly(Placement);
-
-impl Geometry for ReferenceOnly {
-    fn place(&self, _q: f64, out: &mut Placement) {
-        out.clone_from(&self.0);
+/// The checks of [`build`] before the graph's.
+fn validate(a: &Assembly) -> Result<(), BuildError> {
+    let bad = |name: &'static str, value: f64, reason: String| BuildError::Parameter {
+        name,
+        value,
+        reason,
+    };
+    if a.bodies.len() > MAX_BODIES {
+        return Err(bad(
+            "bodies",
+            a.bodies.len() as f64,
+            format!("at most {MAX_BODIES} bodies"),
+        ));
     }
+    if a.joints.len() > MAX_JOINTS {
+        return Err(bad(
+            "joints",
+            a.joints.len() as f64,
+            format!("at most {MAX_JOINTS} joints"),
+        ));
+    }
+    for (what, v) in [
+        ("drive.angle", a.drive_angle),
+        ("drive.min", a.min),
+        ("drive.max", a.max),
+    ] {
+        if !v.is_finite() {
+            return Err(bad(what, v, "must be finite".into()));
+        }
+    }
+    if !(a.min < a.drive_angle && a.drive_angle < a.max) {
+        return Err(bad(
+            "drive.angle",
+            a.drive_angle,
+            format!(
+                "must lie strictly between min = {} and max = {}",
+                a.min, a.max
+            ),
+        ));
+    }
+    if let Some(g) = a.gravity.iter().find(|g| !g.is_finite()) {
+        return Err(bad("gravity", *g, "must be finite".into()));
+    }
+    for b in &a.bodies {
+        let numbers = std::iter::once(b.mass)
+            .chain(b.com.iter().copied())
+            .chain(b.inertia.iter().copied());
+        if let Some(x) = numbers.clone().find(|x| !x.is_finite()) {
+            return Err(bad(
+                "body",
+                x,
+                format!("body {}: every number must be finite", b.name),
+            ));
+        }
+        if b.mass < 0.0 {
+            return Err(bad(
+                "mass",
+                b.mass,
+                format!("body {}: must not be negative", b.name),
+            ));
+        }
+    }
+    for j in &a.joints {
+        let numbers = j.point.iter().chain(j.axis.iter());
+        if let Some(x) = numbers.copied().find(|x| !x.is_finite()) {
+            return Err(bad(
+                "joint",
+                x,
+                format!("joint {}: every number must be finite", j.name),
+            ));
+        }
+        let n = j.axis.norm();
+        if n.is_nan() || n <= 0.0 {
+            return Err(bad(
+                "axis",
+                n,
+                format!("joint {}: the axis must not be zero", j.name),
+            ));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -222,7 +318,7 @@ mod tests {
         let a = Assembly::from_model(&m, &d, 0.0, std::f64::consts::FRAC_PI_2);
         let fm = build(&a).unwrap();
         let fd = Data::new(&fm);
-        let r = kinematics::mobility(&fm, &fd, 0.4);
+        let r = kinematics::mobility(&fm, &fd, 0.4).unwrap();
         assert_eq!((r.rank, r.dof), (14, 1));
     }
 }

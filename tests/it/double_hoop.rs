@@ -59,7 +59,7 @@ fn issue_3_check_values_n12_at_30_s_both_paths() {
 
 fn mobility_figures(model: &Model, q: f64) -> (usize, usize, usize, usize, usize, i64, bool) {
     let data = Data::new(model);
-    let r = kinematics::mobility(model, &data, q);
+    let r = kinematics::mobility(model, &data, q).unwrap();
     (
         r.bodies,
         r.joints,
@@ -104,7 +104,7 @@ fn issue_3_singular_at_full_deployment() {
     let model = dh::build(&p).unwrap();
     let data = Data::new(&model);
     for method in [RankMethod::Svd, RankMethod::SparseQr] {
-        let r = kinematics::mobility_with(&model, &data, p.phi, method);
+        let r = kinematics::mobility_with(&model, &data, p.phi, method).unwrap();
         assert_eq!((r.rank, r.dof), (276, 48), "{method:?}");
         assert!(r.singular, "{method:?}");
         assert_eq!(r.regular_dof, 1);
@@ -126,8 +126,8 @@ fn sparse_rank_agrees_with_svd() {
                 100f64.to_radians(),
                 p.phi,
             ] {
-                let a = kinematics::mobility_at_with(&model, theta, RankMethod::Svd);
-                let b = kinematics::mobility_at_with(&model, theta, RankMethod::SparseQr);
+                let a = kinematics::mobility_at_with(&model, theta, RankMethod::Svd).unwrap();
+                let b = kinematics::mobility_at_with(&model, theta, RankMethod::SparseQr).unwrap();
                 assert_eq!(a.rank, b.rank, "N = {n} {part:?} θ = {theta}");
                 assert_eq!(b.method, RankMethod::SparseQr);
             }
@@ -135,12 +135,13 @@ fn sparse_rank_agrees_with_svd() {
     }
     let sle = sle3::build(&sle3::TripleSleParams::default()).unwrap();
     for beta in [0.3, 1.0, std::f64::consts::FRAC_PI_2] {
-        let a = kinematics::mobility_at_with(&sle, beta, RankMethod::Svd);
-        let b = kinematics::mobility_at_with(&sle, beta, RankMethod::SparseQr);
+        let a = kinematics::mobility_at_with(&sle, beta, RankMethod::Svd).unwrap();
+        let b = kinematics::mobility_at_with(&sle, beta, RankMethod::SparseQr).unwrap();
         assert_eq!(a.rank, b.rank, "SLE β = {beta}");
     }
     let flat =
-        kinematics::mobility_at_with(&sle, std::f64::consts::FRAC_PI_2, RankMethod::SparseQr);
+        kinematics::mobility_at_with(&sle, std::f64::consts::FRAC_PI_2, RankMethod::SparseQr)
+            .unwrap();
     assert_eq!(flat.rank, 11);
 }
 

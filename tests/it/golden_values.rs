@@ -22,7 +22,7 @@ fn sle3_check_values_at_one_second() {
     assert!(close(k, 8.225255781, SPEC_DIGITS), "kinetic {k}");
     let eom = dynamics::eom_terms(&model, &data);
     assert!(close(eom.torque(qd, qdd), t, 1e-12));
-    let rep = kinematics::mobility(&model, &data, q);
+    let rep = kinematics::mobility(&model, &data, q).unwrap();
     assert_eq!(
         (
             rep.bodies,

@@ -1,8 +1,10 @@
 //! The integration tests, one binary.
 
+mod assembly_builtins;
 mod base;
 mod bus;
 mod cli;
+mod closure;
 mod double_hoop;
 mod double_hoop_forward;
 mod fmi2_abi;

@@ -77,7 +77,7 @@ fn planar_four_bar_has_one_dof() {
         "four-bar",
         planar(&[(0.0, 0.0), (0.3, 0.8), (1.9, 1.1), (2.0, 0.0)]),
     );
-    let r = mobility_at(&m, 0.0);
+    let r = mobility_at(&m, 0.0).unwrap();
     assert_eq!(
         (r.loops, r.rows, r.rank, r.dof, r.redundant),
         (1, 6, 3, 1, 3)
@@ -95,7 +95,7 @@ fn planar_five_bar_has_two_dof_and_is_not_silently_solved() {
         "five-bar",
         planar(&[(0.0, 0.0), (0.2, 0.9), (1.1, 1.4), (2.1, 0.8), (2.0, 0.0)]),
     );
-    let r = mobility_at(&m, 0.0);
+    let r = mobility_at(&m, 0.0).unwrap();
     assert_eq!((r.rank, r.dof), (3, 2));
     let mut d = Data::new(&m);
     let err = kinematics::update(&m, &mut d, 0.0).unwrap_err();
@@ -156,7 +156,7 @@ fn bennett_linkage_has_one_dof_where_gruebler_says_minus_two() {
             "the Bennett chain does not close: {closure}"
         );
         let m = single_loop("Bennett", axes);
-        let r = mobility_at(&m, 0.0);
+        let r = mobility_at(&m, 0.0).unwrap();
         assert_eq!(
             (r.rank, r.dof, r.gruebler_kutzbach),
             (3, 1, -2),
@@ -166,7 +166,7 @@ fn bennett_linkage_has_one_dof_where_gruebler_says_minus_two() {
     // Changing one twist angle breaks Bennett's condition: the 4R loop is then rigid.
     let (mut axes, _) = bennett(0.7);
     axes[1].0 = (axes[1].0 + Vector3::new(0.0, 0.05, 0.02)).normalize();
-    let r = mobility_at(&single_loop("perturbed Bennett", axes), 0.0);
+    let r = mobility_at(&single_loop("perturbed Bennett", axes), 0.0).unwrap();
     assert_eq!(r.dof, 0);
 }
 
@@ -180,7 +180,7 @@ fn general_spatial_6r_is_rigid() {
         (Vector3::new(0.1, -0.9, 0.3), Point3::new(-0.3, 1.2, 0.9)),
         (Vector3::new(-1.0, 0.3, 0.4), Point3::new(-0.6, 0.4, 0.2)),
     ];
-    let r = mobility_at(&single_loop("6R", axes), 0.0);
+    let r = mobility_at(&single_loop("6R", axes), 0.0).unwrap();
     assert_eq!(
         (r.rank, r.dof, r.redundant, r.gruebler_kutzbach),
         (6, 0, 0, 0)
@@ -192,7 +192,7 @@ fn triple_sle_mobility_matches_spec() {
     let m = sle3::build(&sle3::TripleSleParams::default()).unwrap();
     let d = Data::new(&m);
     for beta in [0.05, 0.3, 0.7, 1.0, 1.3, 1.55] {
-        let r = kinematics::mobility(&m, &d, beta);
+        let r = kinematics::mobility(&m, &d, beta).unwrap();
         assert_eq!(
             (
                 r.bodies,
@@ -216,7 +216,7 @@ fn triple_sle_flat_position_is_flagged_singular() {
     // SPEC §1/§2: at β = π/2 the rank drops to 11 (instantaneous mobility 4).
     let m = sle3::build(&sle3::TripleSleParams::default()).unwrap();
     let d = Data::new(&m);
-    let r = kinematics::mobility(&m, &d, std::f64::consts::FRAC_PI_2);
+    let r = kinematics::mobility(&m, &d, std::f64::consts::FRAC_PI_2).unwrap();
     assert_eq!((r.rank, r.dof), (11, 4));
     assert!(r.singular);
     assert_eq!(r.regular_dof, 1);

@@ -29,7 +29,7 @@ fn model() -> Model {
 
 fn place(m: &Model, q: f64) -> Placement {
     let mut p = Placement::default();
-    m.place(q, &mut p);
+    screwfmu::kinematics::place(m, q, &mut p).unwrap();
     p
 }
 

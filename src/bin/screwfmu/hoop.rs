@@ -102,7 +102,8 @@ pub fn mobility(args: &HoopMobilityArgs) -> Result<String, CliError> {
         )));
     }
     let data = Data::new(&model);
-    let report = kinematics::mobility(&model, &data, q);
+    let report =
+        kinematics::mobility(&model, &data, q).map_err(|e| CliError::Engine(e.to_string()))?;
     Ok(render_mobility(&p, part, &report))
 }
 
@@ -468,9 +469,9 @@ type Segment = (usize, Vector3<f64>, Vector3<f64>);
 
 /// The segments of every rod (its two farthest-apart joints) and the node centres, world frame,
 /// at θ.
-fn geometry_at(model: &Model, q: f64) -> (Vec<Segment>, Vec<Vector3<f64>>) {
+fn geometry_at(model: &Model, q: f64) -> Result<(Vec<Segment>, Vec<Vector3<f64>>), String> {
     let mut pl = screwfmu::model::Placement::default();
-    model.place(q, &mut pl);
+    kinematics::place(model, q, &mut pl).map_err(|e| e.to_string())?;
     let mut points: Vec<Vec<Vector3<f64>>> = vec![Vec::new(); model.nbodies()];
     for (k, j) in model.joints.iter().enumerate() {
         let p = pl.joints[k].point.coords;
@@ -506,11 +507,11 @@ fn geometry_at(model: &Model, q: f64) -> (Vec<Segment>, Vec<Vector3<f64>>) {
         }
         rods.push((class, best.1, best.2));
     }
-    (rods, nodes)
+    Ok((rods, nodes))
 }
 
 fn render_views(model: &Model, p: &DoubleHoopParams, view: View) -> Result<String, String> {
-    let frames: Vec<_> = VIEW_ANGLES
+    let frames = VIEW_ANGLES
         .iter()
         .map(|&deg| {
             let q = if deg >= p.phi.to_degrees() {
@@ -518,9 +519,9 @@ fn render_views(model: &Model, p: &DoubleHoopParams, view: View) -> Result<Strin
             } else {
                 deg.to_radians()
             };
-            (q, geometry_at(model, q))
+            Ok((q, geometry_at(model, q)?))
         })
-        .collect();
+        .collect::<Result<Vec<_>, String>>()?;
     let project = |v: &Vector3<f64>| match view {
         View::Top => (v.x, v.y),
         View::Side => (v.x, v.z),

@@ -36,7 +36,8 @@ fn model() -> Result<Model, CliError> {
 pub fn mobility(beta: f64) -> Result<String, CliError> {
     let model = model()?;
     let data = Data::new(&model);
-    let report = kinematics::mobility(&model, &data, beta);
+    let report =
+        kinematics::mobility(&model, &data, beta).map_err(|e| CliError::Engine(e.to_string()))?;
     Ok(render_mobility(&report))
 }
 

@@ -311,7 +311,7 @@ pub fn general_update(
     theta_dot: f64,
 ) -> Result<(), MotionError> {
     if check_motion(model, theta, theta_dot)? {
-        crate::kinematics::place_at_rest(model, data, theta);
+        crate::kinematics::place_at_rest(model, data, theta)?;
         return Ok(());
     }
     crate::kinematics::update(model, data, theta)?;
