@@ -267,6 +267,25 @@ def bennett(o):
     return f
 
 
+def check(o):
+    """What is wrong with the options, or None."""
+    if o.kind == "mast" and o.sles < 1:
+        return "--sles must be at least 1"
+    if o.kind == "ring" and o.units < 3:
+        return "--units must be at least 3"
+    if o.kind == "bennett":
+        if not (0 < o.alpha < math.pi and 0 < o.beta < math.pi and o.alpha != o.beta):
+            return "--alpha and --beta must be different twists in (0, pi)"
+        if not (0 < o.min < o.angle < o.max < 2 * math.pi and o.min <= o.to <= o.max):
+            return "need 0 < --min < --angle < --max < 2 pi and --to in [--min, --max]"
+    elif not (0 < o.angle < 180 and 0 < o.to <= 180):
+        return "--angle must be in (0, 180) deg and --to in (0, 180]"
+    for name in ("half_length", "mass", "arm", "a", "density", "duration"):
+        if getattr(o, name, 1.0) <= 0:
+            return "--%s must be > 0" % name.replace("_", "-")
+    return None
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -303,6 +322,9 @@ def main(argv):
     for p in (m, r, b):
         p.add_argument("--out", help="file to write (default: stdout)")
     o = ap.parse_args(argv)
+    problem = check(o)
+    if problem:
+        ap.exit(2, "generate.py %s: %s\n" % (o.kind, problem))
     f = {"mast": mast, "ring": ring, "bennett": bennett}[o.kind](o)
     text = f.text()
     if o.out:

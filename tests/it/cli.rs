@@ -6,7 +6,7 @@ use screwfmu::{dynamics, kinematics, mechanisms::sle3, model::Data};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-fn screwfmu(args: &[&str]) -> Output {
+pub(crate) fn screwfmu(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_screwfmu"))
         .args(args)
         // A panic would print a backtrace with this set: the program must not panic.
@@ -15,16 +15,16 @@ fn screwfmu(args: &[&str]) -> Output {
         .expect("the screwfmu binary runs")
 }
 
-fn stdout(o: &Output) -> String {
+pub(crate) fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).expect("UTF-8 stdout")
 }
 
-fn stderr(o: &Output) -> String {
+pub(crate) fn stderr(o: &Output) -> String {
     String::from_utf8(o.stderr.clone()).expect("UTF-8 stderr")
 }
 
 /// A fresh scratch directory for one test.
-fn scratch(name: &str) -> PathBuf {
+pub(crate) fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("screwfmu-cli-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
@@ -32,7 +32,7 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// The value after `label:` in a report.
-fn field<'a>(report: &'a str, label: &str) -> &'a str {
+pub(crate) fn field<'a>(report: &'a str, label: &str) -> &'a str {
     report
         .lines()
         .find_map(|l| l.strip_prefix(label).and_then(|r| r.strip_prefix(':')))
@@ -218,7 +218,7 @@ fn deploy_sle3_writes_the_csv_and_the_plots() {
 
 /// Runs `args` and checks: exit status 2, one line on stderr naming the problem, nothing on
 /// stdout, no panic.
-fn assert_usage_error(args: &[&str], expected: &[&str]) {
+pub(crate) fn assert_usage_error(args: &[&str], expected: &[&str]) {
     let o = screwfmu(args);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");

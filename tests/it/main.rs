@@ -3,6 +3,7 @@
 mod base;
 mod bus;
 mod cli;
+mod cli_file;
 mod double_hoop;
 mod double_hoop_forward;
 mod fmi2_abi;
@@ -17,6 +18,7 @@ mod forward;
 mod forward_singular;
 mod free_floating;
 mod golden_values;
+mod mechanism_file;
 mod mobility_cases;
 mod screw_props;
 mod sle3_kinematics;

@@ -21,6 +21,20 @@ use std::path::Path;
 /// ends at an end stop).
 pub const INTERVALS: usize = 200;
 
+/// Whether the engine places a file's mechanism at other drive angles than the described one
+/// (the loop-closure position solver, issue 10 item 2). Until it does, `deploy FILE` and
+/// `mobility FILE --angle` at another angle refuse to run rather than print numbers of the
+/// described configuration for every angle.
+pub const CLOSURE_AVAILABLE: bool = false;
+
+/// The error of a command that needs the loop-closure solver in a build without it.
+fn needs_closure(what: &str) -> CliError {
+    CliError::Engine(format!(
+        "{what} needs the loop-closure position solver (placing the mechanism at other drive \
+         angles than the described one), which is not in this build yet"
+    ))
+}
+
 /// Bodies whose centre-of-mass speed `deploy FILE` plots: those with the largest peak speeds.
 const PLOTTED_BODIES: usize = 8;
 
@@ -57,16 +71,18 @@ pub fn mobility(path: &Path, angle: Option<f64>) -> Result<String, CliError> {
                 a.min, a.max
             )));
         }
-        if q != a.drive_angle {
-            return Err(CliError::usage(format!(
-                "--angle {q}: the mobility at another angle than the file's drive.angle = {} rad \
-                 needs the loop-closure position solver, which is not in this build yet",
+        if q != a.drive_angle && !CLOSURE_AVAILABLE {
+            return Err(needs_closure(&format!(
+                "--angle {q}: the mobility at another angle than the file's drive.angle = {} rad",
                 a.drive_angle
             )));
         }
     }
     let model = f.build().map_err(input)?;
-    let report = f.mobility(&model);
+    let report = match angle {
+        Some(q) if q != a.drive_angle => kinematics::mobility(&model, &Data::new(&model), q),
+        _ => f.mobility(&model),
+    };
     Ok(render_mobility(&f, &report))
 }
 
@@ -269,7 +285,12 @@ fn charts(f: &MechanismFile, samples: &[Sample]) -> Vec<(String, Chart)> {
             chart(
                 format!("{name}: drive torque at joint {drive}"),
                 "torque T (N·m)",
-                vec![curve(&format!("T_{{{drive}}}"), 0, Dash::Solid, series(|s| s.torque))],
+                vec![curve(
+                    &format!("T_{{{drive}}}"),
+                    0,
+                    Dash::Solid,
+                    series(|s| s.torque),
+                )],
             ),
         ),
         (
@@ -301,6 +322,9 @@ fn charts(f: &MechanismFile, samples: &[Sample]) -> Vec<(String, Chart)> {
 pub fn deploy(path: &Path, out: &Path) -> Result<String, CliError> {
     let f = read(path)?;
     let model = f.build_for_motion().map_err(input)?;
+    if !CLOSURE_AVAILABLE {
+        return Err(needs_closure(&format!("deploy '{}'", path.display())));
+    }
     let name = &f.assembly().name;
     std::fs::create_dir_all(out).map_err(|e| CliError::output("create directory", out, e))?;
     let csv_path = out.join(format!("{name}_trajectory.csv"));
@@ -336,7 +360,12 @@ pub fn deploy(path: &Path, out: &Path) -> Result<String, CliError> {
     Ok(deploy_summary(&f, &model, &samples, &written))
 }
 
-fn deploy_summary(f: &MechanismFile, model: &Model, samples: &[Sample], written: &[String]) -> String {
+fn deploy_summary(
+    f: &MechanismFile,
+    model: &Model,
+    samples: &[Sample],
+    written: &[String],
+) -> String {
     let a = f.assembly();
     let sc = f.scenario();
     let mut s = String::new();

@@ -97,7 +97,10 @@ pub fn double_hoop(p: &DoubleHoopParams, part: Part) -> Result<Described, FileEr
         j.name = j.name.replace('|', "_");
     }
     let what = match part {
-        Part::Hoop => format!("The double-hoop truss of paper 2 (SPEC §2) with N = {} sides", p.sides),
+        Part::Hoop => format!(
+            "The double-hoop truss of paper 2 (SPEC §2) with N = {} sides",
+            p.sides
+        ),
         Part::OneSector => format!(
             "One side of each hoop of the double-hoop truss (paper 2, SPEC §2, N = {}) with the connected scissors at both ends",
             p.sides
@@ -111,15 +114,7 @@ pub fn double_hoop(p: &DoubleHoopParams, part: Part) -> Result<Described, FileEr
         format!(
             "{what}, written by `screwfmu describe hoop`, with L = {}, n = {}, phi = {} rad, \
              lambda = {} kg/m, inner node {} kg, outer node {} kg, g = ({}, {}, {}).",
-            p.big_l,
-            p.node_n,
-            p.phi,
-            p.lambda,
-            p.m_inner_node,
-            p.m_outer_node,
-            p.g.x,
-            p.g.y,
-            p.g.z
+            p.big_l, p.node_n, p.phi, p.lambda, p.m_inner_node, p.m_outer_node, p.g.x, p.g.y, p.g.z
         ),
         "Sector j has bodies 18j..18j+17 and joints 27j..27j+26 in the built-in's order (joint \
          names with '|' have '_' instead). The fixed body is OB0 (paper 2's node B), the drive \

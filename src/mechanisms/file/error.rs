@@ -11,7 +11,7 @@ pub struct Location {
     /// The file's name.
     pub origin: String,
     /// 1-based line and column (in characters) of the offending text, when known.
-    pub line_column: Option<(usize, usize)>,
+    pub line_column: Option<(u32, u32)>,
 }
 
 impl Location {
@@ -33,23 +33,45 @@ impl Location {
         let line = before.matches('\n').count() + 1;
         let line_start = before.rfind('\n').map_or(0, |k| k + 1);
         let column = text[line_start..offset].chars().count() + 1;
+        let narrow = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
         Self {
             origin: origin.to_string(),
-            line_column: Some((line, column)),
+            line_column: Some((narrow(line), narrow(column))),
         }
     }
 
     /// The line, if known.
-    pub fn line(&self) -> Option<usize> {
+    pub fn line(&self) -> Option<u32> {
         self.line_column.map(|(l, _)| l)
     }
 }
 
 impl fmt::Display for Location {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // NOTE: a file name may hold control characters (a newline): escape them, so that a
+        // message stays one line.
+        for c in self.origin.chars() {
+            if c.is_control() {
+                write!(f, "{}", c.escape_debug())?;
+            } else {
+                write!(f, "{c}")?;
+            }
+        }
         match self.line_column {
-            Some((l, c)) => write!(f, "{}:{l}:{c}", self.origin),
-            None => f.write_str(&self.origin),
+            Some((l, c)) => write!(f, ":{l}:{c}"),
+            None => Ok(()),
+        }
+    }
+}
+
+/// "at line 3, column 8" (or "elsewhere in the file").
+struct Position(Option<(u32, u32)>);
+
+impl fmt::Display for Position {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some((l, c)) => write!(f, "at line {l}, column {c}"),
+            None => f.write_str("elsewhere"),
         }
     }
 }
@@ -112,7 +134,7 @@ pub enum FileError {
         /// Where.
         at: Location,
         /// The key.
-        key: String,
+        key: &'static str,
         /// " of body 'bar1'" or empty.
         context: String,
         /// How many were given.
@@ -123,7 +145,9 @@ pub enum FileError {
         expected: &'static str,
     },
     /// A name that is not `[A-Za-z_][A-Za-z0-9_]*`.
-    #[error("{at}: invalid {what} name {name:?}: expected a letter or '_' followed by letters, digits or '_'")]
+    #[error(
+        "{at}: invalid {what} name {name:?}: expected a letter or '_' followed by letters, digits or '_'"
+    )]
     InvalidName {
         /// Where.
         at: Location,
@@ -133,7 +157,9 @@ pub enum FileError {
         name: String,
     },
     /// Two bodies or joints with one name.
-    #[error("{at}: {what} name '{name}' is used twice (first by the {first_what} {first}); names of bodies and joints are unique")]
+    #[error(
+        "{at}: {what} name '{name}' is used twice (first by the {first_what} {first}); names of bodies and joints are unique", first = Position(*first)
+    )]
     DuplicateName {
         /// The second use.
         at: Location,
@@ -143,8 +169,8 @@ pub enum FileError {
         name: String,
         /// "body" or "joint": the first use.
         first_what: &'static str,
-        /// Where the first use is.
-        first: Location,
+        /// Line and column of the first use, when known.
+        first: Option<(u32, u32)>,
     },
     /// A name that refers to no body or joint of the file.
     #[error("{at}: {key} names {what} '{name}', but the file has no {what} of that name")]
@@ -159,7 +185,9 @@ pub enum FileError {
         name: String,
     },
     /// A joint between a body and itself.
-    #[error("{at}: joint '{joint}' joins body '{body}' to itself; a joint joins two different bodies")]
+    #[error(
+        "{at}: joint '{joint}' joins body '{body}' to itself; a joint joins two different bodies"
+    )]
     SameBody {
         /// Where.
         at: Location,
@@ -189,7 +217,9 @@ pub enum FileError {
         value: f64,
     },
     /// A number larger in magnitude than [`super::MAX_MAGNITUDE`].
-    #[error("{at}: {key}{context} = {value:e} is out of range: every number must be at most {limit:e} in magnitude")]
+    #[error(
+        "{at}: {key}{context} = {value:e} is out of range: every number must be at most {limit:e} in magnitude"
+    )]
     Magnitude {
         /// Where.
         at: Location,
@@ -215,7 +245,9 @@ pub enum FileError {
         expected: &'static str,
     },
     /// An inertia tensor that is not positive semi-definite.
-    #[error("{at}: the inertia of body '{body}' is not positive semi-definite (eigenvalue {eigenvalue:e} kg·m²); expected [I_xx, I_yy, I_zz, I_xy, I_yz, I_zx] of a symmetric positive semi-definite tensor about the centre of mass")]
+    #[error(
+        "{at}: the inertia of body '{body}' is not positive semi-definite (eigenvalue {eigenvalue:e} kg·m²); expected [I_xx, I_yy, I_zz, I_xy, I_yz, I_zx] of a symmetric positive semi-definite tensor about the centre of mass"
+    )]
     Inertia {
         /// Where.
         at: Location,
@@ -233,7 +265,9 @@ pub enum FileError {
         body: String,
     },
     /// A body with no chain of joints to the fixed body.
-    #[error("{at}: body '{body}' is not connected to the fixed body '{fixed}' by any chain of joints")]
+    #[error(
+        "{at}: body '{body}' is not connected to the fixed body '{fixed}' by any chain of joints"
+    )]
     Disconnected {
         /// Where.
         at: Location,
@@ -243,7 +277,9 @@ pub enum FileError {
         fixed: String,
     },
     /// `min < angle < max` does not hold.
-    #[error("{at}: drive.min < drive.angle < drive.max does not hold: min = {min}, angle = {angle}, max = {max} (rad)")]
+    #[error(
+        "{at}: drive.min < drive.angle < drive.max does not hold: min = {min}, angle = {angle}, max = {max} (rad)"
+    )]
     DriveRange {
         /// Where.
         at: Location,
@@ -267,7 +303,9 @@ pub enum FileError {
         expected: String,
     },
     /// More bodies or joints than the limits allow.
-    #[error("{at}: the file has {count} {what}; a mechanism file may have at most {limit} (and at least {least})")]
+    #[error(
+        "{at}: the file has {count} {what}; a mechanism file may have at most {limit} (and at least {least})"
+    )]
     Count {
         /// The file.
         at: Location,

@@ -218,7 +218,8 @@ impl MechanismFile {
                 if a.to_bits() == t.to_bits() {
                     continue;
                 }
-                if !((a - t).abs() <= SYMMETRY_TOLERANCE * scale) {
+                // NOTE: a non-finite element falls through and is reported by `check`.
+                if (a - t).abs() > SYMMETRY_TOLERANCE * scale {
                     return Err(FileError::Asymmetric {
                         at: src.loc(Item::Body(k)),
                         body: b.name.clone(),
@@ -393,7 +394,7 @@ pub(crate) fn unit_axis(v: Vector3<f64>) -> Option<Unit<Vector3<f64>>> {
 /// the largest magnitude (the tensor is then not positive semi-definite), else `None`.
 fn negative_eigenvalue(m: &Matrix3<f64>) -> Option<f64> {
     let scale = m.amax();
-    if !(scale > 0.0) {
+    if scale <= 0.0 || !scale.is_finite() {
         return None;
     }
     let eig = (m / scale).try_symmetric_eigen(f64::EPSILON, 1000)?;
@@ -578,7 +579,7 @@ fn check(a: &Assembly, s: &Scenario, src: &Source) -> Result<(), FileError> {
                 what,
                 name: name.to_string(),
                 first_what,
-                first: src.loc(first),
+                first: src.loc(first).line_column,
             });
         }
     }
@@ -617,7 +618,11 @@ fn check(a: &Assembly, s: &Scenario, src: &Source) -> Result<(), FileError> {
                 at: src.loc(Item::Mass(k)),
                 body: b.name.clone(),
                 mass: b.mass,
-                expected: if is_fixed { ">= 0 (the fixed body)" } else { "> 0" },
+                expected: if is_fixed {
+                    ">= 0 (the fixed body)"
+                } else {
+                    "> 0"
+                },
             });
         }
         if m != &m.transpose() {
@@ -716,7 +721,8 @@ fn check(a: &Assembly, s: &Scenario, src: &Source) -> Result<(), FileError> {
             ),
         });
     }
-    if !(s.duration > 0.0) {
+    // NOTE: finite, checked above.
+    if s.duration <= 0.0 {
         return Err(FileError::Scenario {
             at: src.loc(Item::ScenarioDuration),
             key: "duration",

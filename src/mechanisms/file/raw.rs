@@ -61,9 +61,12 @@ pub(super) struct RawJoint {
 }
 
 /// The file read leniently (unknown keys ignored, every value kept as TOML), only to find which
-/// body or joint a schema error is in.
+/// body or joint a schema error is in: the table whose header comes last before it.
 #[derive(Deserialize)]
 pub(super) struct Outline {
+    pub drive: Option<Spanned<serde::de::IgnoredAny>>,
+    pub scenario: Option<Spanned<serde::de::IgnoredAny>>,
+    pub extra: Option<Spanned<serde::de::IgnoredAny>>,
     #[serde(default)]
     pub body: Vec<Spanned<OutlineItem>>,
     #[serde(default)]

@@ -95,9 +95,13 @@ pub(super) fn read(text: &str, origin: &str) -> Result<(MechanismFile, Spans), F
     }
     let raw: RawFile = toml::from_str(text).map_err(|e| {
         let offset = e.span().map(|s| s.start);
+        let key = offset.and_then(|o| key_before(text, o));
         FileError::Schema {
             at: offset.map_or_else(|| Location::file(origin), at),
-            message: one_line(e.message()),
+            message: match key {
+                Some(k) => format!("'{}': {}", shown(k), friendly(e.message())),
+                None => friendly(e.message()),
+            },
             context: offset.map_or(String::new(), |o| enclosing(text, o)),
         }
     })?;
@@ -109,28 +113,80 @@ pub(super) fn read(text: &str, origin: &str) -> Result<(MechanismFile, Spans), F
     .convert(raw)
 }
 
+/// The key of `key = value` when `offset` is where the value starts on that line.
+fn key_before(text: &str, offset: usize) -> Option<&str> {
+    let line_start = text.get(..offset)?.rfind('\n').map_or(0, |k| k + 1);
+    let (key, rest) = text.get(line_start..offset)?.split_once('=')?;
+    let key = key.trim();
+    (rest.trim().is_empty() && !key.is_empty() && !key.starts_with('[')).then_some(key)
+}
+
+/// serde's message in the file's words, on one line.
+fn friendly(message: &str) -> String {
+    let mut m = one_line(message);
+    for (from, to) in [
+        ("struct RawFile", "a mechanism file"),
+        ("struct RawDrive", "a [drive] table"),
+        ("struct RawScenario", "a [scenario] table"),
+        ("struct RawBody", "a [[body]] table"),
+        ("struct RawJoint", "a [[joint]] table"),
+        ("expected f64", "expected a number"),
+        ("expected a sequence", "expected an array"),
+    ] {
+        m = m.replace(from, to);
+    }
+    m
+}
+
 /// The message on one line.
 fn one_line(s: &str) -> String {
     s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
-/// " (in body 'bar1')" when `offset` lies in a `[[body]]` or `[[joint]]` table, else "".
+/// " (in body 'bar1')" when `offset` lies in a `[[body]]` or `[[joint]]` table (the last table
+/// whose header starts before it), else "".
 fn enclosing(text: &str, offset: usize) -> String {
     let Ok(outline) = toml::from_str::<Outline>(text) else {
         return String::new();
     };
+    let mut best: Option<(usize, String)> = None;
+    let mut consider = |start: usize, context: String| {
+        if start <= offset && best.as_ref().is_none_or(|b| start >= b.0) {
+            best = Some((start, context));
+        }
+    };
+    for t in [&outline.drive, &outline.scenario, &outline.extra]
+        .into_iter()
+        .flatten()
+    {
+        consider(t.span().start, String::new());
+    }
     for (what, items) in [("body", &outline.body), ("joint", &outline.joint)] {
         for (k, item) in items.iter().enumerate() {
-            if item.span().contains(&offset) {
-                return match item.get_ref().name.as_ref().and_then(|n| n.as_str()) {
-                    Some(name) => format!(" (in {what} '{name}')"),
-                    None => format!(" (in [[{what}]] #{k}, counting from 0)"),
-                };
-            }
+            let context = match item.get_ref().name.as_ref().and_then(|n| n.as_str()) {
+                Some(name) => format!(" (in {what} '{}')", shown(name)),
+                None => format!(" (in [[{what}]] #{k}, counting from 0)"),
+            };
+            consider(item.span().start, context);
         }
     }
-    String::new()
+    best.map_or(String::new(), |b| b.1)
 }
+
+/// A name from the file as a message shows it: on one line (control characters escaped) and at
+/// most [`SHOWN_NAME`] characters.
+pub(super) fn shown(name: &str) -> String {
+    let escaped: String = name.escape_debug().collect();
+    if escaped.chars().count() > SHOWN_NAME {
+        let cut: String = escaped.chars().take(SHOWN_NAME).collect();
+        format!("{cut}…")
+    } else {
+        escaped
+    }
+}
+
+/// Longest name a message shows in full (characters).
+const SHOWN_NAME: usize = 64;
 
 fn missing(
     origin: &str,
@@ -173,7 +229,7 @@ impl Reader<'_> {
     fn numbers<const N: usize>(
         &self,
         v: Numbers,
-        key: &str,
+        key: &'static str,
         context: &str,
         expected: &'static str,
     ) -> Result<([f64; N], Vec<usize>), FileError> {
@@ -182,7 +238,7 @@ impl Reader<'_> {
         if v.len() != N {
             return Err(FileError::Length {
                 at: self.at(span.start),
-                key: key.to_string(),
+                key,
                 context: context.to_string(),
                 found: v.len(),
                 items: "numbers",
@@ -200,7 +256,12 @@ impl Reader<'_> {
 
     fn convert(mut self, raw: RawFile) -> Result<(MechanismFile, Spans), FileError> {
         let name = raw.name.ok_or_else(|| {
-            self.missing(None, "name", String::new(), "the mechanism's name (its FMU's modelIdentifier)")
+            self.missing(
+                None,
+                "name",
+                String::new(),
+                "the mechanism's name (its FMU's modelIdentifier)",
+            )
         })?;
         self.spans.name = Some(name.span().start);
         let fixed = raw.fixed.ok_or_else(|| {
@@ -210,21 +271,32 @@ impl Reader<'_> {
         let gravity = match raw.gravity {
             None => Vector3::zeros(),
             Some(g) => {
-                let (g, offsets) = self.numbers::<3>(g, "gravity", "", "3 numbers [x, y, z] (m/s²)")?;
+                let (g, offsets) =
+                    self.numbers::<3>(g, "gravity", "", "3 numbers [x, y, z] (m/s²)")?;
                 self.spans.gravity = offsets;
                 Vector3::from(g)
             }
         };
         let drive = raw.drive.ok_or_else(|| {
-            self.missing(None, "drive", String::new(), "a [drive] table with joint, angle, min and max")
+            self.missing(
+                None,
+                "drive",
+                String::new(),
+                "a [drive] table with joint, angle, min and max",
+            )
         })?;
         self.spans.drive = Some(drive.span().start);
         let raw_bodies = raw.body.ok_or_else(|| {
-            self.missing(None, "body", String::new(), "[[body]] tables, the fixed body's among them")
+            self.missing(
+                None,
+                "body",
+                String::new(),
+                "[[body]] tables, the fixed body's among them",
+            )
         })?;
-        let raw_joints = raw.joint.ok_or_else(|| {
-            self.missing(None, "joint", String::new(), "[[joint]] tables")
-        })?;
+        let raw_joints = raw
+            .joint
+            .ok_or_else(|| self.missing(None, "joint", String::new(), "[[joint]] tables"))?;
         // Limits before any work per body or joint.
         let (nb, nj) = (raw_bodies.get_ref().len(), raw_joints.get_ref().len());
         for (what, count, limit, least) in [
@@ -270,7 +342,7 @@ impl Reader<'_> {
                 at: self.at(fixed.span().start),
                 key: "fixed".into(),
                 what: "body",
-                name: fixed.into_inner(),
+                name: shown(fixed.get_ref()),
             });
         };
         let mut bodies = Vec::with_capacity(nb);
@@ -287,25 +359,52 @@ impl Reader<'_> {
         let d = drive.into_inner();
         let ctx = || String::new();
         let dj = d.joint.ok_or_else(|| {
-            self.missing(Some(drive_span), "drive.joint", ctx(), "the name of the driven joint")
+            self.missing(
+                Some(drive_span),
+                "drive.joint",
+                ctx(),
+                "the name of the driven joint",
+            )
         })?;
         self.spans.drive_joint = Some(dj.span().start);
-        let Some(drive_k) = joints.iter().position(|j: &AssemblyJoint| &j.name == dj.get_ref()) else {
+        let Some(drive_k) = joints
+            .iter()
+            .position(|j: &AssemblyJoint| &j.name == dj.get_ref())
+        else {
             return Err(FileError::UnknownName {
                 at: self.at(dj.span().start),
                 key: "drive.joint".into(),
                 what: "joint",
-                name: dj.into_inner(),
+                name: shown(dj.get_ref()),
             });
         };
-        let mut angle_of = |v: Option<Spanned<f64>>, key: &str, expected: &'static str, slot: fn(&mut Spans) -> &mut Option<usize>| {
-            let v = v.ok_or_else(|| self.missing(Some(drive_span), key, String::new(), expected))?;
+        let mut angle_of = |v: Option<Spanned<f64>>,
+                            key: &str,
+                            expected: &'static str,
+                            slot: fn(&mut Spans) -> &mut Option<usize>| {
+            let v =
+                v.ok_or_else(|| self.missing(Some(drive_span), key, String::new(), expected))?;
             *slot(&mut self.spans) = Some(v.span().start);
             Ok::<f64, FileError>(v.into_inner())
         };
-        let angle = angle_of(d.angle, "drive.angle", "the drive angle (rad) of the described configuration", |s| &mut s.angle)?;
-        let min = angle_of(d.min, "drive.min", "the smallest admissible drive angle (rad), excluded", |s| &mut s.min)?;
-        let max = angle_of(d.max, "drive.max", "the largest admissible drive angle (rad), excluded", |s| &mut s.max)?;
+        let angle = angle_of(
+            d.angle,
+            "drive.angle",
+            "the drive angle (rad) of the described configuration",
+            |s| &mut s.angle,
+        )?;
+        let min = angle_of(
+            d.min,
+            "drive.min",
+            "the smallest admissible drive angle (rad), excluded",
+            |s| &mut s.min,
+        )?;
+        let max = angle_of(
+            d.max,
+            "drive.max",
+            "the largest admissible drive angle (rad), excluded",
+            |s| &mut s.max,
+        )?;
 
         let mut scenario = Scenario {
             to: max,
@@ -344,14 +443,26 @@ impl Reader<'_> {
         Ok((file, self.spans))
     }
 
-    fn body(&mut self, k: usize, b: Spanned<RawBody>, fixed: bool) -> Result<AssemblyBody, FileError> {
+    fn body(
+        &mut self,
+        k: usize,
+        b: Spanned<RawBody>,
+        fixed: bool,
+    ) -> Result<AssemblyBody, FileError> {
         let table = b.span().start;
         let b = b.into_inner();
         let name = b.name.map(Spanned::into_inner).unwrap_or_default();
-        let ctx = format!(" of body '{name}'");
+        let ctx = format!(" of body '{}'", shown(&name));
         let (origin, text) = (self.origin, self.text);
         let missing = |key: &str, expected| {
-            missing(origin, text, Some(table), key, format!(" in body '{name}'"), expected)
+            missing(
+                origin,
+                text,
+                Some(table),
+                key,
+                format!(" in body '{}'", shown(&name)),
+                expected,
+            )
         };
         let mass = match b.mass {
             Some(m) => {
@@ -368,7 +479,12 @@ impl Reader<'_> {
                 Point3::from(c)
             }
             None if fixed => Point3::origin(),
-            None => return Err(missing("com", "the centre of mass [x, y, z] in m, world frame")),
+            None => {
+                return Err(missing(
+                    "com",
+                    "the centre of mass [x, y, z] in m, world frame",
+                ));
+            }
         };
         let inertia = match b.inertia {
             Some(i) => {
@@ -420,10 +536,17 @@ impl Reader<'_> {
             ..JointSpans::default()
         });
         let name = name.into_inner();
-        let ctx = format!(" of joint '{name}'");
+        let ctx = format!(" of joint '{}'", shown(&name));
         let (origin, text) = (self.origin, self.text);
         let missing = |key: &str, expected| {
-            missing(origin, text, Some(table), key, format!(" in joint '{name}'"), expected)
+            missing(
+                origin,
+                text,
+                Some(table),
+                key,
+                format!(" in joint '{}'", shown(&name)),
+                expected,
+            )
         };
         let Some(bodies) = j.bodies else {
             return Err(missing(
@@ -437,7 +560,7 @@ impl Reader<'_> {
         if bodies.len() != 2 {
             return Err(FileError::Length {
                 at: self.at(bodies_at),
-                key: "bodies".into(),
+                key: "bodies",
                 context: ctx,
                 found: bodies.len(),
                 items: "names",
@@ -451,22 +574,29 @@ impl Reader<'_> {
                 None => {
                     return Err(FileError::UnknownName {
                         at: self.at(b.span().start),
-                        key: format!("bodies of joint '{name}'"),
+                        key: format!("bodies of joint '{}'", shown(&name)),
                         what: "body",
-                        name: b.into_inner(),
+                        name: shown(b.get_ref()),
                     });
                 }
             }
         }
         let Some(point) = j.point else {
-            return Err(missing("point", "a point [x, y, z] on the axis, in m, world frame"));
+            return Err(missing(
+                "point",
+                "a point [x, y, z] on the axis, in m, world frame",
+            ));
         };
         let (point, o) = self.numbers::<3>(point, "point", &ctx, "3 numbers [x, y, z] (m)")?;
         self.spans.joints[k].point = o;
         let Some(axis) = j.axis else {
-            return Err(missing("axis", "the axis direction [x, y, z], any length > 0"));
+            return Err(missing(
+                "axis",
+                "the axis direction [x, y, z], any length > 0",
+            ));
         };
-        let (axis, o) = self.numbers::<3>(axis, "axis", &ctx, "3 numbers [x, y, z], a direction")?;
+        let (axis, o) =
+            self.numbers::<3>(axis, "axis", &ctx, "3 numbers [x, y, z], a direction")?;
         self.spans.joints[k].axis = o;
         let src = Source::Text {
             origin: self.origin,
@@ -474,12 +604,18 @@ impl Reader<'_> {
             spans: &self.spans,
         };
         for (c, x) in axis.iter().enumerate() {
-            finite(&src, Item::Axis(k, c), *x, format!("axis[{c}]"), ctx.clone())?;
+            finite(
+                &src,
+                Item::Axis(k, c),
+                *x,
+                format!("axis[{c}]"),
+                ctx.clone(),
+            )?;
         }
         let Some(axis) = unit_axis(Vector3::from(axis)) else {
             return Err(FileError::ZeroAxis {
                 at: src.loc(Item::Axis(k, 0)),
-                joint: name,
+                joint: shown(&name),
             });
         };
         Ok(AssemblyJoint {
