@@ -37,7 +37,7 @@
 //! let err = file::parse(&text.replace("mass = 1.0", "mass = -1.0"), "pendulum.toml");
 //! assert_eq!(
 //!     err.unwrap_err().to_string(),
-//!     "pendulum.toml:15:8: body 'bar' has mass -1 kg; expected > 0"
+//!     "pendulum.toml:14:8: body 'bar' has mass -1 kg; expected > 0"
 //! );
 //! ```
 //!
