@@ -1,9 +1,11 @@
 //! The integration tests, one binary.
 
+mod assembly_builtins;
 mod base;
 mod bus;
 mod cli;
 mod cli_file;
+mod closure;
 mod double_hoop;
 mod double_hoop_forward;
 mod fmi2_abi;
