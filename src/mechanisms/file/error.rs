@@ -11,7 +11,7 @@ pub struct Location {
     /// The file's name.
     pub origin: String,
     /// 1-based line and column (in characters) of the offending text, when known.
-    pub line_column: Option<(usize, usize)>,
+    pub line_column: Option<(u32, u32)>,
 }
 
 impl Location {
@@ -33,23 +33,45 @@ impl Location {
         let line = before.matches('\n').count() + 1;
         let line_start = before.rfind('\n').map_or(0, |k| k + 1);
         let column = text[line_start..offset].chars().count() + 1;
+        let narrow = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
         Self {
             origin: origin.to_string(),
-            line_column: Some((line, column)),
+            line_column: Some((narrow(line), narrow(column))),
         }
     }
 
     /// The line, if known.
-    pub fn line(&self) -> Option<usize> {
+    pub fn line(&self) -> Option<u32> {
         self.line_column.map(|(l, _)| l)
     }
 }
 
 impl fmt::Display for Location {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // NOTE: a file name may hold control characters (a newline): escape them, so that a
+        // message stays one line.
+        for c in self.origin.chars() {
+            if c.is_control() {
+                write!(f, "{}", c.escape_debug())?;
+            } else {
+                write!(f, "{c}")?;
+            }
+        }
         match self.line_column {
-            Some((l, c)) => write!(f, "{}:{l}:{c}", self.origin),
-            None => f.write_str(&self.origin),
+            Some((l, c)) => write!(f, ":{l}:{c}"),
+            None => Ok(()),
+        }
+    }
+}
+
+/// "at line 3, column 8" (or "elsewhere in the file").
+struct Position(Option<(u32, u32)>);
+
+impl fmt::Display for Position {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some((l, c)) => write!(f, "at line {l}, column {c}"),
+            None => f.write_str("elsewhere"),
         }
     }
 }
@@ -112,7 +134,7 @@ pub enum FileError {
         /// Where.
         at: Location,
         /// The key.
-        key: String,
+        key: &'static str,
         /// " of body 'bar1'" or empty.
         context: String,
         /// How many were given.
@@ -136,7 +158,7 @@ pub enum FileError {
     },
     /// Two bodies or joints with one name.
     #[error(
-        "{at}: {what} name '{name}' is used twice (first by the {first_what} {first}); names of bodies and joints are unique"
+        "{at}: {what} name '{name}' is used twice (first by the {first_what} {first}); names of bodies and joints are unique", first = Position(*first)
     )]
     DuplicateName {
         /// The second use.
@@ -147,8 +169,8 @@ pub enum FileError {
         name: String,
         /// "body" or "joint": the first use.
         first_what: &'static str,
-        /// Where the first use is.
-        first: Location,
+        /// Line and column of the first use, when known.
+        first: Option<(u32, u32)>,
     },
     /// A name that refers to no body or joint of the file.
     #[error("{at}: {key} names {what} '{name}', but the file has no {what} of that name")]

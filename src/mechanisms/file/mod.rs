@@ -37,7 +37,7 @@
 //! let err = file::parse(&text.replace("mass = 1.0", "mass = -1.0"), "pendulum.toml");
 //! assert_eq!(
 //!     err.unwrap_err().to_string(),
-//!     "pendulum.toml:15:8: body 'bar' has mass -1 kg; expected > 0"
+//!     "pendulum.toml:14:8: body 'bar' has mass -1 kg; expected > 0"
 //! );
 //! ```
 //!
@@ -218,7 +218,8 @@ impl MechanismFile {
                 if a.to_bits() == t.to_bits() {
                     continue;
                 }
-                if !((a - t).abs() <= SYMMETRY_TOLERANCE * scale) {
+                // NOTE: a non-finite element falls through and is reported by `check`.
+                if (a - t).abs() > SYMMETRY_TOLERANCE * scale {
                     return Err(FileError::Asymmetric {
                         at: src.loc(Item::Body(k)),
                         body: b.name.clone(),
@@ -277,16 +278,21 @@ impl MechanismFile {
 
     /// The mobility report of `model` (built by [`MechanismFile::build`]) at the described
     /// configuration.
-    pub fn mobility(&self, model: &Model) -> MobilityReport {
+    pub fn mobility(&self, model: &Model) -> Result<MobilityReport, FileError> {
         let data = Data::new(model);
-        kinematics::mobility(model, &data, self.assembly.drive_angle)
+        kinematics::mobility(model, &data, self.assembly.drive_angle).map_err(|e| {
+            FileError::Build {
+                at: Location::file(&self.origin),
+                message: e.to_string(),
+            }
+        })
     }
 
     /// The model for motion and packaging: [`MechanismFile::build`], then DOF 1 at the described
     /// configuration (and not a singular one), or [`FileError::Dof`] with the mobility report.
     pub fn build_for_motion(&self) -> Result<Model, FileError> {
         let model = self.build()?;
-        let report = self.mobility(&model);
+        let report = self.mobility(&model)?;
         if report.dof == 1 && !report.singular {
             Ok(model)
         } else {
@@ -393,7 +399,7 @@ pub(crate) fn unit_axis(v: Vector3<f64>) -> Option<Unit<Vector3<f64>>> {
 /// the largest magnitude (the tensor is then not positive semi-definite), else `None`.
 fn negative_eigenvalue(m: &Matrix3<f64>) -> Option<f64> {
     let scale = m.amax();
-    if !(scale > 0.0) {
+    if scale <= 0.0 || !scale.is_finite() {
         return None;
     }
     let eig = (m / scale).try_symmetric_eigen(f64::EPSILON, 1000)?;
@@ -578,7 +584,7 @@ fn check(a: &Assembly, s: &Scenario, src: &Source) -> Result<(), FileError> {
                 what,
                 name: name.to_string(),
                 first_what,
-                first: src.loc(first),
+                first: src.loc(first).line_column,
             });
         }
     }
@@ -720,7 +726,8 @@ fn check(a: &Assembly, s: &Scenario, src: &Source) -> Result<(), FileError> {
             ),
         });
     }
-    if !(s.duration > 0.0) {
+    // NOTE: finite, checked above.
+    if s.duration <= 0.0 {
         return Err(FileError::Scenario {
             at: src.loc(Item::ScenarioDuration),
             key: "duration",

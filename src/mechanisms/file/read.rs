@@ -95,9 +95,13 @@ pub(super) fn read(text: &str, origin: &str) -> Result<(MechanismFile, Spans), F
     }
     let raw: RawFile = toml::from_str(text).map_err(|e| {
         let offset = e.span().map(|s| s.start);
+        let key = offset.and_then(|o| key_before(text, o));
         FileError::Schema {
             at: offset.map_or_else(|| Location::file(origin), at),
-            message: one_line(e.message()),
+            message: match key {
+                Some(k) => format!("'{}': {}", shown(k), friendly(e.message())),
+                None => friendly(e.message()),
+            },
             context: offset.map_or(String::new(), |o| enclosing(text, o)),
         }
     })?;
@@ -109,28 +113,80 @@ pub(super) fn read(text: &str, origin: &str) -> Result<(MechanismFile, Spans), F
     .convert(raw)
 }
 
+/// The key of `key = value` when `offset` is where the value starts on that line.
+fn key_before(text: &str, offset: usize) -> Option<&str> {
+    let line_start = text.get(..offset)?.rfind('\n').map_or(0, |k| k + 1);
+    let (key, rest) = text.get(line_start..offset)?.split_once('=')?;
+    let key = key.trim();
+    (rest.trim().is_empty() && !key.is_empty() && !key.starts_with('[')).then_some(key)
+}
+
+/// serde's message in the file's words, on one line.
+fn friendly(message: &str) -> String {
+    let mut m = one_line(message);
+    for (from, to) in [
+        ("struct RawFile", "a mechanism file"),
+        ("struct RawDrive", "a [drive] table"),
+        ("struct RawScenario", "a [scenario] table"),
+        ("struct RawBody", "a [[body]] table"),
+        ("struct RawJoint", "a [[joint]] table"),
+        ("expected f64", "expected a number"),
+        ("expected a sequence", "expected an array"),
+    ] {
+        m = m.replace(from, to);
+    }
+    m
+}
+
 /// The message on one line.
 fn one_line(s: &str) -> String {
     s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
-/// " (in body 'bar1')" when `offset` lies in a `[[body]]` or `[[joint]]` table, else "".
+/// " (in body 'bar1')" when `offset` lies in a `[[body]]` or `[[joint]]` table (the last table
+/// whose header starts before it), else "".
 fn enclosing(text: &str, offset: usize) -> String {
     let Ok(outline) = toml::from_str::<Outline>(text) else {
         return String::new();
     };
+    let mut best: Option<(usize, String)> = None;
+    let mut consider = |start: usize, context: String| {
+        if start <= offset && best.as_ref().is_none_or(|b| start >= b.0) {
+            best = Some((start, context));
+        }
+    };
+    for t in [&outline.drive, &outline.scenario, &outline.extra]
+        .into_iter()
+        .flatten()
+    {
+        consider(t.span().start, String::new());
+    }
     for (what, items) in [("body", &outline.body), ("joint", &outline.joint)] {
         for (k, item) in items.iter().enumerate() {
-            if item.span().contains(&offset) {
-                return match item.get_ref().name.as_ref().and_then(|n| n.as_str()) {
-                    Some(name) => format!(" (in {what} '{name}')"),
-                    None => format!(" (in [[{what}]] #{k}, counting from 0)"),
-                };
-            }
+            let context = match item.get_ref().name.as_ref().and_then(|n| n.as_str()) {
+                Some(name) => format!(" (in {what} '{}')", shown(name)),
+                None => format!(" (in [[{what}]] #{k}, counting from 0)"),
+            };
+            consider(item.span().start, context);
         }
     }
-    String::new()
+    best.map_or(String::new(), |b| b.1)
 }
+
+/// A name from the file as a message shows it: on one line (control characters escaped) and at
+/// most [`SHOWN_NAME`] characters.
+pub(super) fn shown(name: &str) -> String {
+    let escaped: String = name.escape_debug().collect();
+    if escaped.chars().count() > SHOWN_NAME {
+        let cut: String = escaped.chars().take(SHOWN_NAME).collect();
+        format!("{cut}…")
+    } else {
+        escaped
+    }
+}
+
+/// Longest name a message shows in full (characters).
+const SHOWN_NAME: usize = 64;
 
 fn missing(
     origin: &str,
@@ -173,7 +229,7 @@ impl Reader<'_> {
     fn numbers<const N: usize>(
         &self,
         v: Numbers,
-        key: &str,
+        key: &'static str,
         context: &str,
         expected: &'static str,
     ) -> Result<([f64; N], Vec<usize>), FileError> {
@@ -182,7 +238,7 @@ impl Reader<'_> {
         if v.len() != N {
             return Err(FileError::Length {
                 at: self.at(span.start),
-                key: key.to_string(),
+                key,
                 context: context.to_string(),
                 found: v.len(),
                 items: "numbers",
@@ -286,7 +342,7 @@ impl Reader<'_> {
                 at: self.at(fixed.span().start),
                 key: "fixed".into(),
                 what: "body",
-                name: fixed.into_inner(),
+                name: shown(fixed.get_ref()),
             });
         };
         let mut bodies = Vec::with_capacity(nb);
@@ -319,7 +375,7 @@ impl Reader<'_> {
                 at: self.at(dj.span().start),
                 key: "drive.joint".into(),
                 what: "joint",
-                name: dj.into_inner(),
+                name: shown(dj.get_ref()),
             });
         };
         let mut angle_of = |v: Option<Spanned<f64>>,
@@ -396,7 +452,7 @@ impl Reader<'_> {
         let table = b.span().start;
         let b = b.into_inner();
         let name = b.name.map(Spanned::into_inner).unwrap_or_default();
-        let ctx = format!(" of body '{name}'");
+        let ctx = format!(" of body '{}'", shown(&name));
         let (origin, text) = (self.origin, self.text);
         let missing = |key: &str, expected| {
             missing(
@@ -404,7 +460,7 @@ impl Reader<'_> {
                 text,
                 Some(table),
                 key,
-                format!(" in body '{name}'"),
+                format!(" in body '{}'", shown(&name)),
                 expected,
             )
         };
@@ -480,7 +536,7 @@ impl Reader<'_> {
             ..JointSpans::default()
         });
         let name = name.into_inner();
-        let ctx = format!(" of joint '{name}'");
+        let ctx = format!(" of joint '{}'", shown(&name));
         let (origin, text) = (self.origin, self.text);
         let missing = |key: &str, expected| {
             missing(
@@ -488,7 +544,7 @@ impl Reader<'_> {
                 text,
                 Some(table),
                 key,
-                format!(" in joint '{name}'"),
+                format!(" in joint '{}'", shown(&name)),
                 expected,
             )
         };
@@ -504,7 +560,7 @@ impl Reader<'_> {
         if bodies.len() != 2 {
             return Err(FileError::Length {
                 at: self.at(bodies_at),
-                key: "bodies".into(),
+                key: "bodies",
                 context: ctx,
                 found: bodies.len(),
                 items: "names",
@@ -518,9 +574,9 @@ impl Reader<'_> {
                 None => {
                     return Err(FileError::UnknownName {
                         at: self.at(b.span().start),
-                        key: format!("bodies of joint '{name}'"),
+                        key: format!("bodies of joint '{}'", shown(&name)),
                         what: "body",
-                        name: b.into_inner(),
+                        name: shown(b.get_ref()),
                     });
                 }
             }
@@ -559,7 +615,7 @@ impl Reader<'_> {
         let Some(axis) = unit_axis(Vector3::from(axis)) else {
             return Err(FileError::ZeroAxis {
                 at: src.loc(Item::Axis(k, 0)),
-                joint: name,
+                joint: shown(&name),
             });
         };
         Ok(AssemblyJoint {
