@@ -141,7 +141,7 @@ fn the_four_bar_reads_with_its_values_and_defaults() {
     assert_eq!(f.extra()["vendor"]["revision"].as_integer(), Some(3));
     // DOF 1: usable for motion.
     let model = f.build_for_motion().unwrap();
-    let r = f.mobility(&model);
+    let r = f.mobility(&model).unwrap();
     assert_eq!((r.rank, r.dof, r.loops), (3, 1, 1));
 }
 
@@ -637,7 +637,7 @@ fn five_bar() -> String {
 fn a_file_with_dof_2_is_read_but_refused_for_motion_with_its_mobility_report() {
     let f = file::parse(&five_bar(), "fivebar.toml").unwrap();
     let model = f.build().unwrap();
-    let r = f.mobility(&model);
+    let r = f.mobility(&model).unwrap();
     assert_eq!((r.rank, r.dof, r.redundant), (3, 2, 3));
     let err = f.build_for_motion().unwrap_err();
     let msg = err.to_string();
@@ -890,7 +890,7 @@ fn the_built_ins_as_files_have_the_spec_mobility() {
     for (d, (bodies, joints, loops, rank, dof)) in cases {
         let f = file::parse(&d.to_toml(), "built-in.toml").unwrap();
         let model = f.build_for_motion().unwrap();
-        let r = f.mobility(&model);
+        let r = f.mobility(&model).unwrap();
         assert_eq!(
             (r.bodies, r.joints, r.loops, r.rank, r.dof),
             (bodies, joints, loops, rank, dof),
@@ -1022,7 +1022,7 @@ fn every_example_has_dof_1_and_a_sane_scenario() {
     for (p, f) in &found {
         let a = f.assembly();
         let model = f.build_for_motion().unwrap_or_else(|e| panic!("{e}"));
-        let r = f.mobility(&model);
+        let r = f.mobility(&model).unwrap();
         assert!(r.dof == 1 && !r.singular, "{}: {r}", p.display());
         let s = f.scenario();
         assert!(
