@@ -66,11 +66,15 @@ pub enum Placer {
 /// reachable singular end (the double hoop's θ = φ), where only zero speed is admissible.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DriveRange {
-    /// Lower limit (rad), excluded.
+    /// Lower limit (rad).
     pub min: f64,
     /// Upper limit (rad).
     pub max: f64,
-    /// Whether `max` itself is admissible (at rest only).
+    /// Whether `min` itself is admissible (a mechanism file's end stop, reached in torque-driven
+    /// mode, where the closure solver places the mechanism or says why it cannot).
+    pub min_included: bool,
+    /// Whether `max` itself is admissible (a mechanism file's end stop; the double hoop's
+    /// singular θ = φ, at rest only, which its fast path checks).
     pub max_included: bool,
     /// Name of the drive angle for messages ("β", "θ").
     pub symbol: &'static str,
@@ -79,13 +83,16 @@ pub struct DriveRange {
 impl DriveRange {
     /// Whether `q` is an admissible drive angle.
     pub fn contains(&self, q: f64) -> bool {
-        q.is_finite() && q > self.min && (q < self.max || (self.max_included && q == self.max))
+        q.is_finite()
+            && (q > self.min || (self.min_included && q == self.min))
+            && (q < self.max || (self.max_included && q == self.max))
     }
 
     /// The interval in words, e.g. "(0, 1.5707963267948966)".
     pub fn describe(&self) -> String {
+        let open = if self.min_included { '[' } else { '(' };
         let close = if self.max_included { ']' } else { ')' };
-        format!("({}, {}{close} rad", self.min, self.max)
+        format!("{open}{}, {}{close} rad", self.min, self.max)
     }
 }
 

@@ -150,8 +150,13 @@ fn run(cmd: &mut Command, what: &str) -> Res<()> {
 }
 
 fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
-    let out_dir = root().join("target/fmu");
     let binary = read_binary(&build_binary()?)?;
+    build_fmus_with(o, &binary)
+}
+
+/// [`build_fmus`] with the binary already built.
+fn build_fmus_with(o: &FmuOptions, binary: &[u8]) -> Res<Vec<PathBuf>> {
+    let out_dir = root().join("target/fmu");
     let mut fmus = Vec::new();
     for served in units(o) {
         let model_file = served.model_file();
@@ -173,29 +178,68 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
             model_file.into_bytes(),
         )];
         let path = out_dir.join(format!("{id}.fmu"));
-        package_fmu(&table, resources, &binary, &path)?;
+        package_fmu(&table, resources, binary, &path)?;
         fmus.push(path);
     }
     Ok(fmus)
 }
 
+/// The example mechanism files, `examples/mechanisms/*.toml`, in name order.
+fn example_files() -> Res<Vec<PathBuf>> {
+    let dir = root().join("examples/mechanisms");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+/// Every FMU `cargo xtask test` and `cargo xtask run` use: the built-ins and one per example
+/// mechanism file, with one build of the binary. Returns the FMUs with their mechanisms (none
+/// for the bus).
+fn build_all_fmus() -> Res<Vec<(PathBuf, Option<Mechanism>)>> {
+    let binary = read_binary(&build_binary()?)?;
+    let o = FmuOptions::default();
+    let mut all: Vec<(PathBuf, Option<Mechanism>)> = build_fmus_with(&o, &binary)?
+        .into_iter()
+        .zip(
+            mechanisms(&o)
+                .into_iter()
+                .map(Some)
+                .chain(std::iter::once(None)),
+        )
+        .collect();
+    for file in example_files()? {
+        let (path, mech) = package_file_fmu(&file, None, &binary)?;
+        all.push((path, Some(mech)));
+    }
+    Ok(all)
+}
+
 /// `cargo xtask fmu --mechanism FILE [--out PATH]`: the FMU of a mechanism file (SPEC §5), with
 /// the file verbatim in its `resources/`, where the binary reads it at `fmi2Instantiate`.
 fn build_file_fmu(file: &Path, out: Option<&Path>) -> Res<PathBuf> {
+    let binary = read_binary(&build_binary()?)?;
+    package_file_fmu(file, out, &binary).map(|r| r.0)
+}
+
+/// The FMU of a mechanism file with the binary already built; returns its path and mechanism.
+fn package_file_fmu(file: &Path, out: Option<&Path>, binary: &[u8]) -> Res<(PathBuf, Mechanism)> {
     use screwfmu::mechanisms::catalogue;
     let (f, bytes) = read_mechanism_file(file)?;
     f.build_for_motion().map_err(|e| e.to_string())?;
-    let mech = screwfmu::sim::Mechanism::from_file(&f, catalogue::content_digest(&bytes));
-    let table = Served::Mechanism(Box::new(mech)).table();
+    let mech = Mechanism::from_file(&f, catalogue::content_digest(&bytes));
+    let table = Served::Mechanism(Box::new(mech.clone())).table();
     let id = table.model_identifier().to_string();
     let path = out.map_or_else(
         || root().join("target/fmu").join(format!("{id}.fmu")),
         Path::to_path_buf,
     );
-    let binary = read_binary(&build_binary()?)?;
     let resources = vec![(screwfmu::fmi2::unit::MECHANISM_FILE.to_string(), bytes)];
-    package_fmu(&table, resources, &binary, &path)?;
-    Ok(path)
+    package_fmu(&table, resources, binary, &path)?;
+    Ok((path, mech))
 }
 
 /// A mechanism file read and checked (at most [`screwfmu::mechanisms::file::MAX_FILE_BYTES`]
@@ -352,24 +396,25 @@ fn venv_python() -> Res<PathBuf> {
 }
 
 fn run_main_job() -> Res<()> {
-    let fmus = build_fmus(&FmuOptions::default())?;
+    let all = build_all_fmus()?;
     cli_deployments()?;
     let py = venv_python()?;
     let out = root().join("out/fmu");
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    for mech in mechanisms(&FmuOptions::default()) {
+    for mech in all.iter().filter_map(|f| f.1.as_ref()) {
         write_inputs(
-            &mech,
+            mech,
             &out.join(format!("{}_inputs.csv", mech.model_identifier)),
         )?;
     }
+    let fmus: Vec<&PathBuf> = all.iter().map(|f| &f.0).collect();
     write_bus_inputs(&out.join(format!(
         "{}_inputs.csv",
         screwfmu::variables::bus::MODEL_IDENTIFIER
     )))?;
     let mut cmd = Command::new(&py);
     cmd.arg("packaging/run_fmus.py").arg("--out").arg(&out);
-    for f in &fmus {
+    for f in fmus {
         cmd.arg(f);
     }
     run(&mut cmd, "fmpy run of the default experiments")?;
@@ -479,7 +524,7 @@ fn run_tests() -> Res<()> {
         ]),
         "cargo clippy",
     )?;
-    build_fmus(&FmuOptions::default())?;
+    build_all_fmus()?;
     run(
         cargo().args([
             "test",

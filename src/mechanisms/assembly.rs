@@ -134,6 +134,10 @@ impl Assembly {
     }
 }
 
+/// How far beyond the ends of an assembly's `[min, max]` the engine places it, as a fraction of
+/// the range: room for the integrator's stages around an end stop at `min` or `max`.
+pub const END_STOP_MARGIN: f64 = 0.05;
+
 /// The placement of an assembly in its described configuration: every body frame at its centre
 /// of mass with the world's axes, every joint axis as described.
 pub fn reference_placement(a: &Assembly) -> Placement {
@@ -209,9 +213,15 @@ pub fn build(a: &Assembly) -> Result<Model, BuildError> {
         a.drive,
         a.gravity,
         DriveRange {
-            min: a.min,
-            max: a.max,
-            max_included: false,
+            // NOTE: the ends of a file's range are its end stops in torque-driven mode, and the
+            // integrator's stages may step a little beyond a stop before it locates it: the
+            // engine places the mechanism a margin beyond the ends, where the closure solver
+            // reaches (a singular end stops it with a named error). Motion inputs are held to
+            // [min, max] above the engine (`sim::Simulation`).
+            min: a.min - END_STOP_MARGIN * (a.max - a.min),
+            max: a.max + END_STOP_MARGIN * (a.max - a.min),
+            min_included: true,
+            max_included: true,
             symbol: "q",
         },
         a.length_scale(),

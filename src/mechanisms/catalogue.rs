@@ -318,7 +318,7 @@ impl Mechanism {
             fixed_body: a.fixed.index(),
             drive_symbol: "q".into(),
             drive_limits: (min, max),
-            drive_range_doc: format!("({min}, {max}) rad"),
+            drive_range_doc: format!("[{min}, {max}] rad (the ends are the end stops)"),
             experiment: (0.0, stop, step),
             sketch: assembly_sketch(&a),
             measures: Vec::new(),

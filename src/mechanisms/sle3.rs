@@ -270,6 +270,7 @@ pub fn build(p: &TripleSleParams) -> Result<Model, BuildError> {
         DriveRange {
             min: 0.0,
             max: std::f64::consts::FRAC_PI_2,
+            min_included: false,
             max_included: false,
             symbol: "β",
         },

@@ -20,6 +20,10 @@ pub struct Simulation {
     mobility: MobilityReport,
     evaluator: Box<dyn kinematics::Evaluator>,
     measures: Vec<Measure>,
+    /// The mechanism's declared drive limits (closed) and their words: motion states outside
+    /// them are refused whatever the engine could place.
+    limits: (f64, f64),
+    limits_doc: String,
 }
 
 impl Simulation {
@@ -30,11 +34,17 @@ impl Simulation {
         let Built { model, evaluator } = mech.build_with_evaluator(values)?;
         let mut data = Data::new(&model);
         finite("angle", q0)?;
-        if !model.drive_range.contains(q0) {
+        let (lo, hi) = mech.drive_limits;
+        if !model.drive_range.contains(q0) || !(q0 >= lo && q0 <= hi) {
+            let range = if model.drive_range.contains(q0) {
+                mech.drive_range_doc.clone()
+            } else {
+                model.drive_range.describe()
+            };
             return Err(KinematicsError::OutOfRange {
                 symbol: model.drive_range.symbol,
                 value: q0,
-                range: model.drive_range.describe(),
+                range,
             }
             .into());
         }
@@ -46,6 +56,8 @@ impl Simulation {
             mobility,
             evaluator,
             measures: mech.measures.clone(),
+            limits: mech.drive_limits,
+            limits_doc: mech.drive_range_doc.clone(),
         };
         // Leave the workspace at q0 when it is regular; a singular q0 is reported when a motion
         // state there is evaluated.
@@ -100,6 +112,14 @@ impl Simulation {
         finite("angle", q)?;
         finite("speed", qd)?;
         finite("accel", qdd)?;
+        if !(q >= self.limits.0 && q <= self.limits.1) {
+            return Err(KinematicsError::OutOfRange {
+                symbol: self.model.drive_range.symbol,
+                value: q,
+                range: self.limits_doc.clone(),
+            }
+            .into());
+        }
         for v in base.omega.iter().chain(&base.alpha).chain(&base.accel) {
             finite("base motion", *v)?;
         }

@@ -93,6 +93,7 @@ fn model() -> Model {
         DriveRange {
             min: -psi_far,
             max: -psi_toggle(),
+            min_included: false,
             max_included: true,
             symbol: "q",
         },

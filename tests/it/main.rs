@@ -11,6 +11,7 @@ mod double_hoop_forward;
 mod fmi2_abi;
 mod fmi2_bus;
 mod fmi2_coupling;
+mod fmi2_file;
 mod fmi2_golden;
 mod fmi2_packaged;
 mod fmi2_signatures;

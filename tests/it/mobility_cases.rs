@@ -55,6 +55,7 @@ fn single_loop(name: &str, axes: Axes) -> Model {
         DriveRange {
             min: -10.0,
             max: 10.0,
+            min_included: false,
             max_included: false,
             symbol: "q",
         },

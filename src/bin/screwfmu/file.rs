@@ -80,11 +80,8 @@ pub fn mobility(path: &Path, angle: Option<f64>) -> Result<String, CliError> {
     }
     let model = f.build().map_err(input)?;
     let report = match angle {
-        Some(q) if q != a.drive_angle => {
-            kinematics::mobility(&model, &Data::new(&model), q).map_err(|e| {
-                CliError::Engine(format!("{}: at q = {q} rad: {e}", f.origin()))
-            })?
-        }
+        Some(q) if q != a.drive_angle => kinematics::mobility(&model, &Data::new(&model), q)
+            .map_err(|e| CliError::Engine(format!("{}: at q = {q} rad: {e}", f.origin())))?,
         _ => f.mobility(&model).map_err(input)?,
     };
     Ok(render_mobility(&f, &report))

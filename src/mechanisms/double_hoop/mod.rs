@@ -382,6 +382,7 @@ pub fn build_part(p: &DoubleHoopParams, part: Part) -> Result<Model, BuildError>
         DriveRange {
             min: 0.0,
             max: p.phi,
+            min_included: false,
             max_included: true,
             symbol: "θ",
         },
