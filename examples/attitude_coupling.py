@@ -275,6 +275,7 @@ def run_coupled(
     hoop_fmu=HOOP_FMU,
     bus_fmu=BUS_FMU,
     timers=None,
+    make_slave=Slave,
 ):
     """Co-simulate bus + hoop; returns a dict of arrays (one row per communication point, t = 0
     included): time, every HOOP_OUT and BUS_OUT name (hoop outputs as `hoop.<name>`, bus outputs
@@ -286,7 +287,9 @@ def run_coupled(
     runner does); "initialized": the bus is initialized with the hoop's outputs at t = 0 on its
     connected inputs, so its alpha, accel at t = 0 already respond to them (what fmucontainer
     does: it initializes the FMUs in order and passes the links during initialization).
-    `timers`, if a dict, accumulates the wall time of every FMI call by (instance, call)."""
+    `timers`, if a dict, accumulates the wall time of every FMI call by (instance, call).
+    `make_slave(fmu_path, name, integers, reals, timers)` gives each FMU's instance, initialized
+    (default: a new `Slave`; examples/sweep.py hands out one reset instance per partition)."""
     if drive not in ("spring", "cycloidal"):
         raise ValueError(f"drive must be spring or cycloidal, not {drive!r}")
     if scheme not in SCHEMES:
@@ -297,13 +300,13 @@ def run_coupled(
     src_names, dst_names = wiring_ports(wiring)
     params = dict(SPRING) if drive == "spring" else {}
     params.update(hoop_params or {})
-    hoop = Slave(hoop_fmu, "hoop", {"driveMode": 1 if drive == "spring" else 0}, params, timers)
+    hoop = make_slave(hoop_fmu, "hoop", {"driveMode": 1 if drive == "spring" else 0}, params, timers)
     if drive == "cycloidal":
         hoop.set(hoop.refs(["angle_in", "speed_in", "accel_in"]), list(cycloidal(0.0)))
     bus_start = dict(bus_params or {})
     if first_inputs == "initialized":  # fmucontainer's initialization: the hoop's outputs reach the bus
         bus_start.update(zip(dst_names, hoop.get(hoop.refs(src_names))))
-    bus = Slave(bus_fmu, "bus", None, bus_start, timers)
+    bus = make_slave(bus_fmu, "bus", None, bus_start, timers)
     hoop_out, bus_out = hoop.refs(HOOP_OUT), bus.refs(BUS_OUT)
     base_in, bus_in = hoop.refs(BASE_IN), bus.refs(dst_names)
     motion_in = hoop.refs(["angle_in", "speed_in", "accel_in"])

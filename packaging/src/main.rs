@@ -4,18 +4,23 @@
 //!   choosing by the `resources/model.toml` of the FMU it sits in) and zips it deterministically
 //!   into each FMU with its `modelDescription.xml` (rendered from the rlib: the same string as the
 //!   committed file), `resources/model.toml` and `documentation/index.html`, into
-//!   `target/fmu/<modelIdentifier>.fmu`.
+//!   `target/fmu/<modelIdentifier>.fmu`; the binary without its debug info, which stays in
+//!   `target/fmu/debug/` (module `strip`).
 //! - `cargo xtask run`: the README's main job: the FMUs, the CLI's default deployments into
 //!   `out/`, each FMU's default experiment through fmpy into `out/fmu/` (CSV and SVG plots), and
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
 //!   attitude-coupling example `examples/attitude_coupling.py` (hoop on the spacecraft bus, both
-//!   drives) into `out/coupling/`.
+//!   drives) into `out/coupling/`, and a small design sweep on Dask (`examples/sweep.py`) into
+//!   `out/sweep/`.
 //! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv and
-//!   `pytest tests/python`.
+//!   `pytest tests/python`, and the second importer's tests (`tests/fmi-crate`, the `fmi` crate;
+//!   libclang-dev installed when missing).
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
 
 mod doc;
+mod extras;
+mod strip;
 
 use screwfmu::fmi2::unit::{Served, Table};
 use screwfmu::sim::{DEFAULT_HOOP_SIDES, Mechanism, MechanismKind};
@@ -129,7 +134,14 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
     let out_dir = root().join("target/fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let so = build_binary()?;
-    let binary = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+    let stripped = strip::strip_binary(&so)?;
+    let binary = std::fs::read(&stripped.binary)
+        .map_err(|e| format!("{}: {e}", stripped.binary.display()))?;
+    println!(
+        "xtask: the FMU binary without debug info: {} bytes (debug info in {})",
+        binary.len(),
+        stripped.debug.display()
+    );
     let mut fmus = Vec::new();
     for served in units(o) {
         let model_file = served.model_file();
@@ -312,6 +324,7 @@ fn run_main_job() -> Res<()> {
             &format!("examples/attitude_coupling.py --drive {drive} (hoop on the spacecraft bus)"),
         )?;
     }
+    extras::small_sweep(&py)?;
     println!("xtask: main job done: FMUs in target/fmu/, results in out/");
     Ok(())
 }
@@ -413,6 +426,7 @@ fn run_tests() -> Res<()> {
         Command::new(py).args(["-m", "pytest", "tests/python", "-q"]),
         "pytest tests/python",
     )?;
+    extras::fmi_crate_tests()?;
     println!("xtask: all tests passed");
     Ok(())
 }

@@ -13,6 +13,7 @@ mod fmi2_packaged;
 mod fmi2_signatures;
 mod fmi2_support;
 mod fmi2_torque;
+mod fmu_package;
 mod forward;
 mod forward_singular;
 mod free_floating;
