@@ -398,6 +398,7 @@ def plot(path, rows, title):
             sc = ax.scatter([r["latch_time_s"] for r in ok], [r[key] for r in ok], c=[r["spring_preload"] for r in ok], s=14, cmap="viridis")
         ax.set_xlabel("latch time (s)")
         ax.set_ylabel(label)
+        ax.ticklabel_format(axis="y", useOffset=False)
         ax.grid(alpha=0.3)
     if is_grid:
         axes[0].legend(fontsize=7, title="preload rises along each line", title_fontsize=7)

@@ -26,7 +26,7 @@ fn packaged_binaries_carry_no_debug_info_and_their_debug_info_is_kept() {
     for fmu in &fmus {
         let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
         let names: Vec<String> = (0..zip.len())
-            .map(|i| zip.by_index(i).unwrap().name().to_string())
+            .map(|i| zip.by_index(i).unwrap().name().unwrap().to_string())
             .filter(|n| n.starts_with("binaries/linux64/"))
             .collect();
         assert_eq!(names.len(), 1, "{}: {names:?}", fmu.display());
