@@ -117,3 +117,83 @@ fn every_packaged_fmu_with_a_golden_trajectory_reproduces_it_through_the_fmi_cra
         }
     }
 }
+
+/// The bus has no golden file: its default experiment (at rest) is run with a constant torque
+/// about its principal axis x, whose motion is known in closed form: ω_x = τ t / I_xx,
+/// attitude q = (cos(φ/2), sin(φ/2), 0, 0) with φ = τ t² / (2 I_xx), the centre of mass at rest.
+#[test]
+fn the_bus_through_the_fmi_crate_turns_as_a_rigid_body_under_a_constant_torque() {
+    use fmi::schema::fmi2::ScalarVariableElement;
+    let fmu = root().join("target/fmu/SpacecraftBus.fmu");
+    let import: Fmi2Import = fmi::import::from_path(&fmu)
+        .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask fmu`)", fmu.display()));
+    let md = import.model_description();
+    let var = |name: &str| {
+        md.model_variable_by_name(name)
+            .unwrap_or_else(|_| panic!("SpacecraftBus: no variable {name}"))
+    };
+    let start = |name: &str| match &var(name).elem {
+        ScalarVariableElement::Real(r) => r.start.unwrap(),
+        other => panic!("{name}: {other:?}"),
+    };
+    let (i_xx, i_xy, i_zx) = (
+        start("inertia[1]"),
+        start("inertia[4]"),
+        start("inertia[6]"),
+    );
+    assert!(
+        i_xx > 0.0 && i_xy == 0.0 && i_zx == 0.0,
+        "x is not a principal axis"
+    );
+    let exp = md.default_experiment.as_ref().unwrap();
+    let (t0, t1, h) = (exp.start_time(), exp.stop_time(), exp.step_size().unwrap());
+    let tau = 10.0; // N·m about x
+    let mut inst = import.instantiate_cs("fmi-crate", false, false).unwrap();
+    inst.setup_experiment(None, t0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.set_real(&[var("torque[1]").value_reference], &[tau])
+        .unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let names = [
+        "omega[1]",
+        "omega[2]",
+        "omega[3]",
+        "quaternion[1]",
+        "quaternion[2]",
+        "quaternion[3]",
+        "quaternion[4]",
+        "position[1]",
+        "position[2]",
+        "position[3]",
+    ];
+    let vrs: Vec<u32> = names.iter().map(|n| var(n).value_reference).collect();
+    let mut got = vec![0.0; vrs.len()];
+    let n = ((t1 - t0) / h).round() as usize;
+    for k in 0..=n {
+        let t = t0 + k as f64 * h;
+        if k > 0 {
+            inst.do_step(t0 + (k - 1) as f64 * h, h, true).unwrap();
+        }
+        inst.get_real(&vrs, &mut got).unwrap();
+        let phi = tau * t * t / (2.0 * i_xx);
+        let want = [
+            tau * t / i_xx,
+            0.0,
+            0.0,
+            (phi / 2.0).cos(),
+            (phi / 2.0).sin(),
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        ];
+        for ((name, x), w) in names.iter().zip(&got).zip(want) {
+            assert!(
+                (x - w).abs() <= TOL * (1.0 + w.abs()),
+                "SpacecraftBus t = {t}: {name} {x} vs {w}"
+            );
+        }
+    }
+    inst.terminate().unwrap();
+}
