@@ -38,6 +38,7 @@ at the latch against latch time: what a faster deployment costs). Run after `car
 import argparse
 import ctypes
 import hashlib
+import importlib
 import itertools
 import math
 import os
@@ -319,14 +320,14 @@ def run_dask(points, fmus, config, client, n_partitions, progress=True):
     every worker once, the modules uploaded."""
     from dask.distributed import as_completed
 
+    # saved into every worker's directory, which is on its sys.path (load=False: nothing is
+    # imported or reloaded on upload, neither on the workers nor in a LocalCluster's scheduler,
+    # which lives in this process)
     for m in MODULES:
-        client.upload_file(str(EXAMPLES / m))
+        client.upload_file(str(EXAMPLES / m), load=False)
     [shipped] = client.scatter([ship(fmus)], broadcast=True, hash=False)
-    # `import sweep` (not __main__): the task is pickled by reference to the uploaded module
-    import sweep
-
     parts = partitions(points, n_partitions)
-    futures = [client.submit(sweep.run_partition, p, shipped, config, pure=False) for p in parts]
+    futures = [client.submit(run_partition, p, shipped, config, pure=False) for p in parts]
     bar = None
     if progress:
         from tqdm import tqdm
@@ -461,7 +462,10 @@ def main():
                 where += f" (LocalCluster started in {time.perf_counter() - t_start:.1f} s)"
             n_parts = args.partitions or 4 * max(1, n_workers)
             t0 = time.perf_counter()
-            rows = run_dask(points, fmus, config, client, n_parts, progress=not args.no_progress)
+            # the module `sweep`, not __main__: its tasks are pickled by reference to the module
+            # the workers import from the uploaded file
+            module = importlib.import_module("sweep")
+            rows = module.run_dask(points, fmus, config, client, n_parts, progress=not args.no_progress)
             wall = time.perf_counter() - t0
         if cluster is not None:
             cluster.close()
@@ -478,7 +482,7 @@ def main():
         print(
             f"fastest latch: {fast['latch_time_s']:.2f} s (preload {fast['spring_preload']:g}, damping {fast['damping']:g}, Coulomb {fast['coulomb']:g}): "
             f"latch energy {fast['latch_energy_J']:.3e} J, peak interface torque {fast['peak_interface_torque_Nm']:.3g} N·m, "
-            f"attitude change {fast['final_attitude_change_deg']:.3f} deg"
+            f"bus attitude change {fast['latch_attitude_change_deg']:.3f} deg at the latch ({fast['final_attitude_change_deg']:.3f} at the end)"
         )
     print(f"wrote {out}/sweep.{{csv,png}}")
 

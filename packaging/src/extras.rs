@@ -7,7 +7,8 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 
 /// The main job's sweep: 4 preloads x 2 dampings on a LocalCluster (workers = cores), coarse
-/// steps and 60 s runs (every point latches by then): well under a minute on 2 cores.
+/// steps and 50 s runs (every point latches by then, the slowest at 44 s): under a minute on 2
+/// cores (BENCHMARKS.md).
 const SMALL_SWEEP: &[&str] = &[
     "--preload",
     "0.6,1.0,1.4,1.8",
@@ -18,7 +19,7 @@ const SMALL_SWEEP: &[&str] = &[
     "--step",
     "0.05",
     "--stop",
-    "60",
+    "50",
 ];
 
 /// `examples/sweep.py` with SMALL_SWEEP into `out/sweep/`.
