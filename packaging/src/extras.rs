@@ -43,28 +43,28 @@ const FMI_CRATE: &str = "tests/fmi-crate/Cargo.toml";
 pub fn fmi_crate_tests() -> Res<()> {
     ensure_libclang()?;
     let target = root().join("target/fmi-crate");
+    let manifest = root().join(FMI_CRATE);
     run(
-        cargo().args(["fmt", "--check", "--manifest-path", FMI_CRATE]),
+        cargo()
+            .args(["fmt", "--check", "--manifest-path"])
+            .arg(&manifest),
         "cargo fmt --check (tests/fmi-crate)",
     )?;
     for (args, what) in [
         (
-            &[
-                "clippy",
-                "--all-targets",
-                "--locked",
-                "--manifest-path",
-                FMI_CRATE,
-            ][..],
+            &["clippy", "--all-targets", "--locked"][..],
             "cargo clippy (tests/fmi-crate)",
         ),
         (
-            &["test", "--locked", "--manifest-path", FMI_CRATE][..],
+            &["test", "--locked"][..],
             "cargo test (tests/fmi-crate: the FMUs through the fmi crate)",
         ),
     ] {
         let mut cmd = cargo();
-        cmd.args(args).env("CARGO_TARGET_DIR", &target);
+        cmd.args(args)
+            .arg("--manifest-path")
+            .arg(&manifest)
+            .env("CARGO_TARGET_DIR", &target);
         if args[0] == "clippy" {
             cmd.args(["--", "-D", "warnings"]);
         }

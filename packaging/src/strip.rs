@@ -1,7 +1,7 @@
 //! The FMU binary without debug info, and that debug info kept beside the FMUs for backtraces.
 //!
-//! The release build carries DWARF line tables (`debug = 1`) and a symbol table: about 8.5 MB of
-//! the 9.7 MB library, 2.3 MB of the 2.7 MB it zips to. The FMUs get the library through
+//! The release build carries DWARF line tables (`debug = 1`) and a symbol table: 9.5 MB of the
+//! 10.7 MB library (docs/packaging.md has the figures). The FMUs get the library through
 //! `objcopy --strip-all` (the dynamic symbol table, which holds the FMI exports, stays), with a
 //! `.gnu_debuglink` to the separated debug info in `target/fmu/debug/`, which is also filed under
 //! its build ID (`target/fmu/debug/.build-id/xx/yyyy….debug`, as gdb and other debuggers look
@@ -53,13 +53,11 @@ pub fn strip_binary(so: &Path) -> Res<Stripped> {
             .arg(&binary),
         &format!("objcopy --strip-all {name} {missing}"),
     )?;
-    if let Some(hex) = build_id(so)? {
-        if hex.len() > 2 {
-            let dir = debug_dir.join(".build-id").join(&hex[..2]);
-            std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-            let by_id = dir.join(format!("{}.debug", &hex[2..]));
-            std::fs::copy(&debug, &by_id).map_err(|e| format!("{}: {e}", by_id.display()))?;
-        }
+    if let Some(hex) = build_id(so)?.filter(|h| h.len() > 2) {
+        let dir = debug_dir.join(".build-id").join(&hex[..2]);
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let by_id = dir.join(format!("{}.debug", &hex[2..]));
+        std::fs::copy(&debug, &by_id).map_err(|e| format!("{}: {e}", by_id.display()))?;
     }
     Ok(Stripped { binary, debug })
 }
