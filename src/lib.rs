@@ -30,3 +30,4 @@ pub mod model;
 pub mod screw;
 pub mod sim;
 pub mod variables;
+pub mod view;

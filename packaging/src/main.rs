@@ -3,7 +3,8 @@
 //! - `cargo xtask fmu [--hoop-n N]`: release-builds each FMU's binary (one `--target-dir` per
 //!   FMU, `SCREWFMU_MODEL=<modelIdentifier>` at compile time) and zips it deterministically with
 //!   its `modelDescription.xml` (rendered from the rlib: the same string as the committed file)
-//!   and `documentation/index.html` into `target/fmu/<modelIdentifier>.fmu`.
+//!   `documentation/index.html` (with the 3D view) and `model.png` into
+//!   `target/fmu/<modelIdentifier>.fmu`.
 //! - `cargo xtask run`: the README's main job: the FMUs, the CLI's default deployments into
 //!   `out/`, each FMU's default experiment through fmpy into `out/fmu/` (CSV and SVG plots), and
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
@@ -169,15 +170,18 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
                 ));
             }
         }
-        let html = match &table {
-            Table::Mechanism(t) => doc::index_html(t)?,
-            Table::Bus(t) => doc::bus_index_html(t),
-        };
         let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
             ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
             (format!("binaries/linux64/{id}.so"), binary, 0o755),
-            ("documentation/index.html".into(), html.into_bytes(), 0o644),
         ];
+        // The page (with its 3D view) and the icon; the page lists the binaries' platforms.
+        let platforms = doc::platforms(entries.iter().map(|e| e.0.as_str()));
+        let (html, icon) = match &table {
+            Table::Mechanism(t) => (doc::index_html(t, &platforms)?, doc::icon_png(t)?),
+            Table::Bus(t) => (doc::bus_index_html(t, &platforms), doc::bus_icon_png()?),
+        };
+        entries.push(("documentation/index.html".into(), html.into_bytes(), 0o644));
+        entries.push(("model.png".into(), icon, 0o644));
         entries.sort_by(|a, b| a.0.cmp(&b.0));
         let path = out_dir.join(format!("{id}.fmu"));
         write_zip(&path, &entries)?;
