@@ -10,9 +10,9 @@
 //!   `out/`, each FMU's default experiment through fmpy into `out/fmu/` (CSV and SVG plots), and
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
 //!   attitude-coupling example `examples/attitude_coupling.py` (hoop on the spacecraft bus, both
-//!   drives) into `out/coupling/`.
-//! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv and
-//!   `pytest tests/python`.
+//!   drives) into `out/coupling/`; each FMU's page with its 3D view goes to `out/view/`.
+//! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv,
+//!   Debian's Chromium when missing (the browser test) and `pytest tests/python`.
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
 
@@ -277,6 +277,7 @@ fn venv_python() -> Res<PathBuf> {
 fn run_main_job() -> Res<()> {
     let fmus = build_fmus(&FmuOptions::default())?;
     cli_deployments()?;
+    write_view_pages(&fmus)?;
     let py = venv_python()?;
     let out = root().join("out/fmu");
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -317,6 +318,55 @@ fn run_main_job() -> Res<()> {
         )?;
     }
     println!("xtask: main job done: FMUs in target/fmu/, results in out/");
+    Ok(())
+}
+
+/// `out/view/<modelIdentifier>.html`: each FMU's documentation page (its 3D view of the default
+/// scenario), as the FMU holds it.
+fn write_view_pages(fmus: &[PathBuf]) -> Res<()> {
+    use std::io::Read as _;
+    let dir = root().join("out/view");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    for fmu in fmus {
+        let open = |e: String| format!("{}: {e}", fmu.display());
+        let file = std::fs::File::open(fmu).map_err(|e| open(e.to_string()))?;
+        let mut zip = zip::ZipArchive::new(file).map_err(|e| open(e.to_string()))?;
+        let mut page = String::new();
+        zip.by_name("documentation/index.html")
+            .map_err(|e| open(e.to_string()))?
+            .read_to_string(&mut page)
+            .map_err(|e| open(e.to_string()))?;
+        let stem = fmu.file_stem().map_or("fmu".into(), |s| s.to_string_lossy());
+        let path = dir.join(format!("{stem}.html"));
+        std::fs::write(&path, page).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    println!("xtask: wrote the FMUs' 3D pages into {}", dir.display());
+    Ok(())
+}
+
+/// Debian's Chromium for the browser test (tests/python/test_view.py): installed quietly with
+/// apt-get when missing (after `apt-get update` if the package lists do not have it yet).
+fn ensure_chromium() -> Res<()> {
+    const CHROMIUM: &str = "/usr/bin/chromium";
+    if Path::new(CHROMIUM).exists() {
+        return Ok(());
+    }
+    println!("xtask: installing chromium (apt-get) for the browser test");
+    let apt = |args: &[&str]| {
+        Command::new("apt-get")
+            .args(args)
+            .env("DEBIAN_FRONTEND", "noninteractive")
+            .stdout(std::process::Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success())
+    };
+    if !apt(&["install", "-y", "-qq", "chromium"])
+        && !(apt(&["update", "-qq"]) && apt(&["install", "-y", "-qq", "chromium"]))
+    {
+        return Err(format!(
+            "cannot install chromium with apt-get (the browser test needs {CHROMIUM})"
+        ));
+    }
     Ok(())
 }
 
@@ -413,6 +463,7 @@ fn run_tests() -> Res<()> {
         "cargo test --workspace",
     )?;
     let py = venv_python()?;
+    ensure_chromium()?;
     run(
         Command::new(py).args(["-m", "pytest", "tests/python", "-q"]),
         "pytest tests/python",

@@ -188,13 +188,14 @@ fn data(model: &Model, traj: &Trajectory, drawing: &Drawing) -> String {
         .get(model.drive.index())
         .map_or("", |j| j.name.as_str());
     format!(
-        "{{\"bodies\":{nb},\"t\":{t},\"q\":{q},\"poses\":\"{poses}\",\"origin\":{origin},\
+        "{{\"bodies\":{nb},\"names\":{names},\"t\":{t},\"q\":{q},\"poses\":\"{poses}\",\"origin\":{origin},\
          \"pq\":{pq:?},\"rq\":{rq:?},\"solids\":{solids},\"palette\":{palette},\
          \"driveRole\":{drive_role},\"drive\":{drive},\"symbol\":{symbol},\"up\":{up},\"e1\":{e1},\
          \"target\":{target},\"radius\":{radius:?},\"floor\":{floor:?},\"view\":[{az:?},{el:?}],\
          \"fov\":{fov:?},\"fill\":{fill:?},\"light\":{light},\"ambient\":{AMBIENT:?},\
          \"diffuse\":{DIFFUSE:?},\"rate\":{rate:?},\"digits\":{digits}}}",
         nb = model.nbodies(),
+        names = list(model.bodies.iter().map(|b| json_string(&b.name))),
         t = list(times.iter().map(|t| format!("{t:?}"))),
         q = list(keys.iter().map(|&k| format!("{:?}", traj.angles[k]))),
         poses = poses.join(","),

@@ -21,3 +21,4 @@ mod mobility_cases;
 mod screw_props;
 mod sle3_kinematics;
 mod strategies;
+mod view;

@@ -59,7 +59,13 @@ def test_zip_holds_the_committed_description(fmu_path):
     with zipfile.ZipFile(fmu_path) as z:
         names = z.namelist()
         assert names == sorted(names)
-        assert set(names) == {"modelDescription.xml", f"binaries/linux64/{IDENT}.so", "documentation/index.html"}
+        assert set(names) == {
+            "modelDescription.xml",
+            f"binaries/linux64/{IDENT}.so",
+            "documentation/index.html",
+            "model.png",
+            "resources/model.toml",
+        }
         assert z.read("modelDescription.xml").decode() == (ROOT / "modelDescription" / f"{IDENT}.xml").read_text()
 
 

@@ -100,6 +100,8 @@ def test_zip_is_a_proper_fmu(ident):
             "modelDescription.xml",
             f"binaries/linux64/{ident}.so",
             "documentation/index.html",
+            "model.png",
+            "resources/model.toml",
         }
         assert all(i.date_time == (1980, 1, 1, 0, 0, 0) for i in z.infolist())
         assert z.read("modelDescription.xml").decode() == (ROOT / "modelDescription" / f"{ident}.xml").read_text()
