@@ -55,13 +55,9 @@ fn range(rows: &[[f64; 5]], cols: &[usize]) -> (f64, f64) {
 }
 
 /// A plot panel: title, unit, series (column, label, colour).
-type Panel = (
-    &'static str,
-    &'static str,
-    Vec<(usize, &'static str, RGBColor)>,
-);
+type Panel<'a> = (&'a str, &'a str, Vec<(usize, &'a str, RGBColor)>);
 
-fn plot_svg(rows: &[[f64; 5]], symbol: &'static str) -> Result<String, String> {
+fn plot_svg(rows: &[[f64; 5]], symbol: &str) -> Result<String, String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (800, 720)).into_drawing_area();
@@ -69,7 +65,7 @@ fn plot_svg(rows: &[[f64; 5]], symbol: &'static str) -> Result<String, String> {
         let panels = root.split_evenly((3, 1));
         let t0 = rows.first().map_or(0.0, |r| r[0]);
         let t1 = rows.last().map_or(1.0, |r| r[0]);
-        let specs: [Panel; 3] = [
+        let specs: [Panel<'_>; 3] = [
             ("drive angle", "rad", vec![(1, symbol, BLUE)]),
             ("drive torque", "N·m", vec![(2, "torque", RED)]),
             (
@@ -154,7 +150,7 @@ fn platforms_html(platforms: &[String]) -> String {
 pub fn index_html(table: &VariableTable, platforms: &[String]) -> Result<String, String> {
     let m = &table.mechanism;
     let rows = default_run(table)?;
-    let svg = plot_svg(&rows, m.drive_symbol)?;
+    let svg = plot_svg(&rows, &m.drive_symbol)?;
     let (model, traj) = default_motion(table)?;
     let mut h = String::new();
     let _ = writeln!(
@@ -164,7 +160,7 @@ pub fn index_html(table: &VariableTable, platforms: &[String]) -> Result<String,
         esc(&description::guid(table))
     );
     let _ = writeln!(h, "{}", platforms_html(platforms));
-    let _ = writeln!(h, "<h2>Mechanism</h2><pre>{}</pre>", esc(m.sketch));
+    let _ = writeln!(h, "<h2>Mechanism</h2><pre>{}</pre>", esc(&m.sketch));
     let _ = writeln!(
         h,
         "<h2>How it steps</h2><p>Motion-driven (<code>driveMode = 0</code>, the default): set \
@@ -193,11 +189,13 @@ pub fn index_html(table: &VariableTable, platforms: &[String]) -> Result<String,
          <code>latchEnergy</code> and <code>events</code> report them. The <code>torque</code> \
          output is the applied torque (torque_in plus the drive model's). FMU states carry the \
          integrator state: restoring one continues bit-identically.</p>",
-        match m.kind {
-            screwfmu::sim::MechanismKind::DoubleHoop { .. } => {
-                "θ = φ, a singular position reached without NaN by integrating σ = √(φ − θ)"
+        match &m.stops.deployed {
+            screwfmu::sim::DeployedStop::Parameter { name } => format!(
+                "{name}, a singular position reached without NaN by integrating σ = √({name} − q)"
+            ),
+            screwfmu::sim::DeployedStop::Setting { name, max, .. } => {
+                format!("<code>{}</code> ≤ {max}", esc(name))
             }
-            _ => "<code>beta_max</code> &lt; π/2",
         }
     );
     let _ = writeln!(
@@ -275,8 +273,8 @@ pub fn index_html(table: &VariableTable, platforms: &[String]) -> Result<String,
     }
     let _ = writeln!(h, "</ul>");
     let page = Page {
-        title: m.model_identifier,
-        summary: m.description,
+        title: &m.model_identifier,
+        summary: &m.description,
         motion: "The default scenario (the default experiment's output points)",
         sections: &h,
     };

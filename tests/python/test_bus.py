@@ -66,6 +66,7 @@ def test_zip_holds_the_committed_description(fmu_path):
             "model.png",
             "resources/model.toml",
         }
+        assert z.read("resources/model.toml").decode().endswith(f'model = "{IDENT}"\n')
         assert z.read("modelDescription.xml").decode() == (ROOT / "modelDescription" / f"{IDENT}.xml").read_text()
 
 
