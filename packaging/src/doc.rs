@@ -311,7 +311,6 @@ fn encode_png(image: &view::raster::Image) -> Result<Vec<u8>, String> {
     Ok(out)
 }
 
-
 /// The page of the spacecraft bus: conventions, how it steps, platforms, every variable (from
 /// the table). It has no 3D view: its default experiment is at rest (the bus moves in the
 /// coupled runs, `examples/attitude_coupling.py`).

@@ -336,7 +336,9 @@ fn write_view_pages(fmus: &[PathBuf]) -> Res<()> {
             .map_err(|e| open(e.to_string()))?
             .read_to_string(&mut page)
             .map_err(|e| open(e.to_string()))?;
-        let stem = fmu.file_stem().map_or("fmu".into(), |s| s.to_string_lossy());
+        let stem = fmu
+            .file_stem()
+            .map_or("fmu".into(), |s| s.to_string_lossy());
         let path = dir.join(format!("{stem}.html"));
         std::fs::write(&path, page).map_err(|e| format!("{}: {e}", path.display()))?;
     }
@@ -360,9 +362,9 @@ fn ensure_chromium() -> Res<()> {
             .status()
             .is_ok_and(|s| s.success())
     };
-    if !apt(&["install", "-y", "-qq", "chromium"])
-        && !(apt(&["update", "-qq"]) && apt(&["install", "-y", "-qq", "chromium"]))
-    {
+    let installed = apt(&["install", "-y", "-qq", "chromium"])
+        || (apt(&["update", "-qq"]) && apt(&["install", "-y", "-qq", "chromium"]));
+    if !installed {
         return Err(format!(
             "cannot install chromium with apt-get (the browser test needs {CHROMIUM})"
         ));

@@ -326,11 +326,11 @@ impl Drawing {
             let c = c - up_b * (c.coords.dot(&up_b) - low + thickness / 4.0);
             let e1 = orthogonal(&up_b, &Vector3::x());
             let e2 = up_b.cross(&e1);
-            let mut plate = cuboid(c, [e1, e2, up_b], [
-                6.0 * thickness,
-                6.0 * thickness,
-                thickness / 4.0,
-            ]);
+            let mut plate = cuboid(
+                c,
+                [e1, e2, up_b],
+                [6.0 * thickness, 6.0 * thickness, thickness / 4.0],
+            );
             plate.body = fixed;
             plate.role = Role::Ground;
             solids.push(plate);

@@ -113,13 +113,12 @@ fn residuals(values: &[[i64; 7]], nb: usize, times: &[f64]) -> Vec<i64> {
 }
 
 /// The `SCREWFMU_VIEW` object.
-fn data(model: &Model, traj: &Trajectory, drawing: &Drawing) -> String {
-    let keys = traj.keyframes(drawing);
+fn data(model: &Model, traj: &Trajectory, drawing: &Drawing, keys: &[usize]) -> String {
     let times: Vec<f64> = keys.iter().map(|&k| traj.times[k]).collect();
     let pq = POSITION_QUANTUM * drawing.extent;
     // Every vertex at every keyframe: the view's target, radius and floor.
     let mut points: Vec<Point3<f64>> = Vec::new();
-    for &k in &keys {
+    for &k in keys {
         for s in &drawing.solids {
             if let Some(pose) = traj.poses[k].get(s.body) {
                 points.extend(s.vertices.iter().map(|v| pose * v));
@@ -134,7 +133,7 @@ fn data(model: &Model, traj: &Trajectory, drawing: &Drawing) -> String {
     let origin = camera.target.coords;
     let mut values: Vec<[i64; 7]> = Vec::with_capacity(keys.len() * model.nbodies());
     let mut hemisphere: Vec<Option<[f64; 4]>> = vec![None; model.nbodies()];
-    for &k in &keys {
+    for &k in keys {
         for (b, pose) in traj.poses[k].iter().enumerate() {
             let p = (pose.translation.vector - origin) / pq;
             let q = continuous(&pose.rotation, hemisphere[b]);
@@ -153,14 +152,12 @@ fn data(model: &Model, traj: &Trajectory, drawing: &Drawing) -> String {
     let ints = residuals(&values, model.nbodies(), &times);
     let poses: Vec<String> = ints.iter().map(i64::to_string).collect();
     let solids = list(drawing.solids.iter().map(|s| {
-        let v = list(s.vertices.iter().flat_map(|p| {
-            [p.x, p.y, p.z].map(|c| ((c / pq).round() as i64).to_string())
-        }));
-        let f = list(
-            s.faces
+        let v = list(
+            s.vertices
                 .iter()
-                .map(|f| list(f.iter().map(usize::to_string))),
+                .flat_map(|p| [p.x, p.y, p.z].map(|c| ((c / pq).round() as i64).to_string())),
         );
+        let f = list(s.faces.iter().map(|f| list(f.iter().map(usize::to_string))));
         format!("[{},{},{v},{f}]", s.body, s.role.index())
     }));
     let palette = list(Role::ALL.iter().map(|r| {
@@ -177,7 +174,11 @@ fn data(model: &Model, traj: &Trajectory, drawing: &Drawing) -> String {
         1.0
     };
     // Enough digits to tell the keyframes' times apart in the readout.
-    let step = traj.times.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
+    let step = traj
+        .times
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::INFINITY, f64::min);
     let digits = if step.is_finite() {
         (-step.log10()).ceil().clamp(0.0, 6.0) as usize
     } else {
@@ -230,6 +231,7 @@ pre{background:#f6f6f6;padding:6px;overflow-x:auto}\
 pub fn view_section(model: &Model, traj: &Trajectory, motion: &str) -> Result<String, ViewError> {
     check(model, traj)?;
     let drawing = traj.drawing(model);
+    let keys = traj.keyframes(&drawing);
     let mut h = String::new();
     let key: String = [
         (Role::Bar, "bar"),
@@ -272,7 +274,7 @@ pub fn view_section(model: &Model, traj: &Trajectory, motion: &str) -> Result<St
         n = traj.len(),
         t0 = traj.times[0],
         t1 = traj.times[traj.len() - 1],
-        keys = traj.keyframes(&drawing).len(),
+        keys = keys.len(),
         bodies = model.nbodies(),
         bars = drawing.bars,
         hubs = drawing.hubs,
@@ -283,7 +285,7 @@ pub fn view_section(model: &Model, traj: &Trajectory, motion: &str) -> Result<St
     let _ = write!(
         h,
         "<script>window.SCREWFMU_VIEW = {};</script>\n<script>\n{}</script>\n",
-        data(model, traj, &drawing),
+        data(model, traj, &drawing, &keys),
         include_str!("viewer.js")
     );
     Ok(h)

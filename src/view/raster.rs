@@ -10,7 +10,7 @@
 //! Faces are flat-shaded: `AMBIENT + DIFFUSE · max(0, n · l)` with `l` a light fixed to the
 //! camera, above and left of it. The faces turned to the camera are painted far to near.
 
-use super::drawing::{Drawing, Role};
+use super::drawing::Drawing;
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 
 /// Ambient share of the shading: a face turned away from the light keeps 40 % of its colour.
@@ -24,7 +24,7 @@ pub const DEFAULT_AZIMUTH: f64 = -0.95;
 /// Default elevation of the views (rad): 28° above the horizon.
 pub const DEFAULT_ELEVATION: f64 = 0.49;
 /// Vertical field of view (rad): 30°, a mild perspective.
-pub const FIELD_OF_VIEW: f64 = 0.5236;
+pub const FIELD_OF_VIEW: f64 = std::f64::consts::FRAC_PI_6;
 /// Share of the view's height the fitted sphere spans: a margin around the mechanism.
 pub const FILL: f64 = 0.92;
 /// Samples per pixel side of the rasterizer (16 samples per pixel: smooth edges).
@@ -272,9 +272,4 @@ pub fn fit(points: &[Point3<f64>], up: Unit<Vector3<f64>>) -> Camera {
         azimuth: DEFAULT_AZIMUTH,
         elevation: DEFAULT_ELEVATION,
     }
-}
-
-/// The role of a face's colour (for tests: which roles are visible).
-pub fn roles() -> [Role; 5] {
-    Role::ALL
 }

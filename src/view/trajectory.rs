@@ -9,7 +9,7 @@
 use super::ViewError;
 use super::drawing::Drawing;
 use crate::model::{Model, Placement};
-use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
 /// Largest distance, as a fraction of the drawing's extent, between a vertex drawn from
 /// interpolated keyframes and its exact place: a pixel of a 1000-pixel-wide view.
@@ -70,7 +70,10 @@ impl Trajectory {
         if times.is_empty() {
             return Err(ViewError::Empty);
         }
-        for (what, got) in [("drive angles", angles.len()), ("placements", placements.len())] {
+        for (what, got) in [
+            ("drive angles", angles.len()),
+            ("placements", placements.len()),
+        ] {
             if got != times.len() {
                 return Err(ViewError::Length {
                     what,
@@ -79,14 +82,14 @@ impl Trajectory {
                 });
             }
         }
-        if let Some(w) = times.windows(2).find(|w| !(w[1] > w[0])) {
+        if let Some(t) = times.iter().chain(angles).find(|x| !x.is_finite()) {
+            return Err(ViewError::NotFinite { value: *t });
+        }
+        if let Some(w) = times.windows(2).find(|w| w[1] <= w[0]) {
             return Err(ViewError::Times {
                 before: w[0],
                 after: w[1],
             });
-        }
-        if let Some(t) = times.iter().chain(angles).find(|x| !x.is_finite()) {
-            return Err(ViewError::NotFinite { value: *t });
         }
         for p in &placements {
             if p.poses.len() != model.nbodies() {
@@ -125,7 +128,12 @@ impl Trajectory {
     pub fn extent(&self) -> f64 {
         let mut points: Vec<nalgebra::Point3<f64>> =
             self.reference.joints.iter().map(|j| j.point).collect();
-        points.extend(self.poses.iter().flatten().map(|p| nalgebra::Point3::from(p.translation.vector)));
+        points.extend(
+            self.poses
+                .iter()
+                .flatten()
+                .map(|p| nalgebra::Point3::from(p.translation.vector)),
+        );
         super::drawing::bounding_diagonal(&points)
     }
 
@@ -146,51 +154,114 @@ impl Trajectory {
 
     /// Indices of the keyframes the page stores (see the module docs); the first and the last
     /// frame are always kept.
+    ///
+    /// Each keyframe is followed by the farthest frame that passes the test (found by doubling
+    /// then bisection); the test bounds a body's vertex error by that of the centre `c` of its
+    /// vertices plus the rotation error times their radius `r` around it:
+    /// `|Δp + ΔR c| + ‖ΔR‖ r`, with `‖R_a − R_b‖ = 2 sin(θ/2) = 2 √(1 − (q_a·q_b)²)`.
     pub fn keyframes(&self, drawing: &Drawing) -> Vec<usize> {
         let n = self.len();
+        if n == 0 {
+            return Vec::new();
+        }
         let stride = n.div_ceil(MAX_FRAMES).max(1);
         let mut candidates: Vec<usize> = (0..n).step_by(stride).collect();
         if candidates.last() != Some(&(n - 1)) {
             candidates.push(n - 1);
         }
+        let spheres = body_spheres(drawing, self.poses.first().map_or(0, Vec::len));
         let tol = KEYFRAME_TOLERANCE * drawing.extent;
+        let ok = |i: usize, j: usize| self.interpolates(&spheres, &candidates[i..=j], tol);
+        let last = candidates.len() - 1;
         let mut keys = vec![candidates[0]];
         let mut i = 0;
-        while i + 1 < candidates.len() {
-            let mut j = i + 1;
-            while j + 1 < candidates.len() && self.interpolates(drawing, &candidates[i..=j + 1], tol)
-            {
-                j += 1;
+        while i < last {
+            // Doubling: the first step that fails (or the end) …
+            let mut good = i + 1;
+            let mut step = 1;
+            let mut bad = None;
+            while bad.is_none() {
+                let j = (i + 2 * step).min(last);
+                if ok(i, j) {
+                    good = j;
+                    if j == last {
+                        break;
+                    }
+                    step *= 2;
+                } else {
+                    bad = Some(j);
+                }
             }
-            keys.push(candidates[j]);
-            i = j;
+            // … then bisection between the last success and the first failure.
+            if let Some(mut hi) = bad {
+                while hi - good > 1 {
+                    let mid = (good + hi) / 2;
+                    if ok(i, mid) {
+                        good = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+            }
+            keys.push(candidates[good]);
+            i = good;
         }
         keys
     }
 
     /// Whether the frames strictly inside `window` are within `tol` of the interpolation
-    /// between its ends.
-    fn interpolates(&self, drawing: &Drawing, window: &[usize], tol: f64) -> bool {
+    /// between its ends, by the bound of [`Trajectory::keyframes`].
+    fn interpolates(
+        &self,
+        spheres: &[Option<(Point3<f64>, f64)>],
+        window: &[usize],
+        tol: f64,
+    ) -> bool {
         let (Some(&a), Some(&b)) = (window.first(), window.last()) else {
             return true;
         };
         let (ta, tb) = (self.times[a], self.times[b]);
         window[1..window.len() - 1].iter().all(|&k| {
             let s = (self.times[k] - ta) / (tb - ta);
-            drawing.solids.iter().all(|solid| {
-                let (pa, pb, exact) = (
-                    &self.poses[a][solid.body],
-                    &self.poses[b][solid.body],
-                    &self.poses[k][solid.body],
-                );
-                let pose = interpolate(pa, pb, s);
-                solid
-                    .vertices
-                    .iter()
-                    .all(|v| (pose * v - exact * v).norm() <= tol)
+            spheres.iter().enumerate().all(|(body, sphere)| {
+                let Some((c, r)) = sphere else {
+                    return true;
+                };
+                let pose = interpolate(&self.poses[a][body], &self.poses[b][body], s);
+                let exact = &self.poses[k][body];
+                let dot = pose.rotation.coords.dot(&exact.rotation.coords);
+                let rotation = 2.0 * (1.0 - dot * dot).max(0.0).sqrt();
+                (pose * c - exact * c).norm() + rotation * r <= tol
             })
         })
     }
+}
+
+/// Per body, the centre of the box around its solids' vertices and their largest distance from
+/// it (body frame); `None` for a body without solids.
+fn body_spheres(drawing: &Drawing, nbodies: usize) -> Vec<Option<(Point3<f64>, f64)>> {
+    let mut out = vec![None; nbodies];
+    for (b, slot) in out.iter_mut().enumerate() {
+        let points: Vec<Point3<f64>> = drawing
+            .solids
+            .iter()
+            .filter(|s| s.body == b)
+            .flat_map(|s| s.vertices.iter().copied())
+            .collect();
+        if points.is_empty() {
+            continue;
+        }
+        let lo = points
+            .iter()
+            .fold(Vector3::repeat(f64::INFINITY), |m, p| m.inf(&p.coords));
+        let hi = points
+            .iter()
+            .fold(Vector3::repeat(f64::NEG_INFINITY), |m, p| m.sup(&p.coords));
+        let c = Point3::from((lo + hi) / 2.0);
+        let r = points.iter().map(|p| (p - c).norm()).fold(0.0, f64::max);
+        *slot = Some((c, r));
+    }
+    out
 }
 
 /// The pose between `a` (s = 0) and `b` (s = 1) as the page interpolates it: the position

@@ -67,15 +67,22 @@ fn the_hoop_is_drawn_as_four_nodes_and_fourteen_bars_per_sector() {
     let n = double_hoop::DoubleHoopParams::default().sides;
     assert_eq!((d.hubs, d.bars), (4 * n, 14 * n));
     for (b, body) in m.bodies.iter().enumerate() {
-        let is_node = ["IT", "IB", "OT", "OB"]
-            .iter()
-            .any(|p| body.name.strip_prefix(p).is_some_and(|r| r.parse::<u32>().is_ok()));
+        let is_node = ["IT", "IB", "OT", "OB"].iter().any(|p| {
+            body.name
+                .strip_prefix(p)
+                .is_some_and(|r| r.parse::<u32>().is_ok())
+        });
         let roles = solids_of(&d, b);
         let main = roles[0];
         if b == m.fixed.index() {
             assert_eq!(main, Role::Base, "{}", body.name);
         } else {
-            assert_eq!(main, if is_node { Role::Hub } else { Role::Bar }, "{}", body.name);
+            assert_eq!(
+                main,
+                if is_node { Role::Hub } else { Role::Bar },
+                "{}",
+                body.name
+            );
         }
     }
 }
@@ -95,28 +102,42 @@ fn every_bar_passes_through_the_joints_of_its_body_and_every_hub_contains_them()
         for (j, joint) in m.joints.iter().enumerate() {
             for b in [joint.parent.index(), joint.child.index()] {
                 let p_b = r.poses[b].inverse_transform_point(&r.joints[j].point);
-                let covered = d.solids.iter().filter(|s| s.body == b).any(|s| match s.role {
-                    Role::Bar | Role::Base if s.vertices.len() == 12 => {
-                        // The prism's axis: the centroids of its two end sections.
-                        let c = |k: usize| {
-                            Point3::from(
-                                s.vertices[6 * k..6 * k + 6]
-                                    .iter()
-                                    .map(|v| v.coords)
-                                    .sum::<Vector3<f64>>()
-                                    / 6.0,
-                            )
-                        };
-                        to_segment(&p_b, &c(0), &c(1)) < 1e-9 * d.extent
-                    }
-                    Role::Hub | Role::Base if s.vertices.len() == 8 => {
-                        let lo = s.vertices.iter().fold(Vector3::repeat(f64::INFINITY), |a, v| a.inf(&v.coords));
-                        let hi = s.vertices.iter().fold(Vector3::repeat(f64::NEG_INFINITY), |a, v| a.sup(&v.coords));
-                        (0..3).all(|i| lo[i] < p_b[i] && p_b[i] < hi[i])
-                    }
-                    _ => false,
-                });
-                assert!(covered, "{}: joint {} not on body {}", m.name, joint.name, m.bodies[b].name);
+                let covered = d
+                    .solids
+                    .iter()
+                    .filter(|s| s.body == b)
+                    .any(|s| match s.role {
+                        Role::Bar | Role::Base if s.vertices.len() == 12 => {
+                            // The prism's axis: the centroids of its two end sections.
+                            let c = |k: usize| {
+                                Point3::from(
+                                    s.vertices[6 * k..6 * k + 6]
+                                        .iter()
+                                        .map(|v| v.coords)
+                                        .sum::<Vector3<f64>>()
+                                        / 6.0,
+                                )
+                            };
+                            to_segment(&p_b, &c(0), &c(1)) < 1e-9 * d.extent
+                        }
+                        Role::Hub | Role::Base if s.vertices.len() == 8 => {
+                            let lo = s
+                                .vertices
+                                .iter()
+                                .fold(Vector3::repeat(f64::INFINITY), |a, v| a.inf(&v.coords));
+                            let hi = s
+                                .vertices
+                                .iter()
+                                .fold(Vector3::repeat(f64::NEG_INFINITY), |a, v| a.sup(&v.coords));
+                            (0..3).all(|i| lo[i] < p_b[i] && p_b[i] < hi[i])
+                        }
+                        _ => false,
+                    });
+                assert!(
+                    covered,
+                    "{}: joint {} not on body {}",
+                    m.name, joint.name, m.bodies[b].name
+                );
             }
         }
     }
@@ -166,7 +187,8 @@ fn four_bar_with_pendulum() -> Model {
 }
 
 #[test]
-fn any_mechanism_is_drawn_from_its_joints_struts_for_off_line_joints_a_bar_to_the_com_for_one_joint() {
+fn any_mechanism_is_drawn_from_its_joints_struts_for_off_line_joints_a_bar_to_the_com_for_one_joint()
+ {
     let m = four_bar_with_pendulum();
     let traj = Trajectory::from_angles(&m, &[0.0, 1.0], &[1.0, 1.0]).unwrap();
     let d = traj.drawing(&m);
@@ -187,7 +209,12 @@ fn keyframes_interpolate_every_frame_within_the_tolerance_with_far_fewer_frames(
         let keys = traj.keyframes(&d);
         assert_eq!(keys.first(), Some(&0));
         assert_eq!(keys.last(), Some(&(traj.len() - 1)));
-        assert!(keys.len() * 4 < traj.len(), "{}: {} keyframes", m.name, keys.len());
+        assert!(
+            keys.len() * 4 < traj.len(),
+            "{}: {} keyframes",
+            m.name,
+            keys.len()
+        );
         let tol = KEYFRAME_TOLERANCE * d.extent;
         let mut worst = 0.0f64;
         for w in keys.windows(2) {
@@ -195,7 +222,8 @@ fn keyframes_interpolate_every_frame_within_the_tolerance_with_far_fewer_frames(
             for k in a..=b {
                 let s = (traj.times[k] - traj.times[a]) / (traj.times[b] - traj.times[a]);
                 for solid in &d.solids {
-                    let pose = interpolate(&traj.poses[a][solid.body], &traj.poses[b][solid.body], s);
+                    let pose =
+                        interpolate(&traj.poses[a][solid.body], &traj.poses[b][solid.body], s);
                     let exact = traj.poses[k][solid.body];
                     for v in &solid.vertices {
                         worst = worst.max((pose * v - exact * v).norm());
@@ -259,7 +287,11 @@ fn the_poses_the_page_stores_decode_to_the_keyframes_within_their_quanta() {
                 let o = (kk * nb + b) * 7;
                 let pos = Vector3::from_fn(|i, _| origin[i] + pq * v[o + i] as f64);
                 let exact = traj.poses[k][b];
-                assert!((pos - exact.translation.vector).norm() <= pq, "{} {b}", m.name);
+                assert!(
+                    (pos - exact.translation.vector).norm() <= pq,
+                    "{} {b}",
+                    m.name
+                );
                 let q = [3, 4, 5, 6].map(|c| rq * v[o + c] as f64);
                 let e = exact.rotation;
                 let same = |s: f64| {
@@ -288,8 +320,20 @@ fn the_page_is_one_self_contained_document() {
     assert!(html.contains("<title>A &lt;b&gt;title&lt;/b&gt;</title>"));
     assert!(html.contains("<p>x &amp; y</p>"));
     assert!(html.contains("<h2>More</h2>"));
-    for outside in ["http:", "https:", "//cdn", " src=", "<link", "import(", "fetch(", "XMLHttpRequest"] {
-        assert!(!html.contains(outside), "the page refers outside itself: {outside}");
+    for outside in [
+        "http:",
+        "https:",
+        "//cdn",
+        " src=",
+        "<link",
+        "import(",
+        "fetch(",
+        "XMLHttpRequest",
+    ] {
+        assert!(
+            !html.contains(outside),
+            "the page refers outside itself: {outside}"
+        );
     }
     assert_eq!(html.matches("<canvas").count(), 1);
     assert_eq!(html.matches("window.SCREWFMU_VIEW = ").count(), 1);
@@ -352,7 +396,11 @@ fn the_bus_icon_is_its_equivalent_box_with_the_attachment_marked() {
             .map(|v| v.coords.dot(&axis))
             .fold(f64::NEG_INFINITY, f64::max)
     };
-    for (axis, a2) in [(Vector3::x(), 4.2f64), (Vector3::y(), 3.0), (Vector3::z(), 6.6)] {
+    for (axis, a2) in [
+        (Vector3::x(), 4.2f64),
+        (Vector3::y(), 3.0),
+        (Vector3::z(), 6.6),
+    ] {
         assert!((half(axis) - a2.sqrt() / 2.0).abs() < 1e-9, "{axis:?}");
     }
 }
@@ -383,7 +431,10 @@ fn bad_motions_are_errors_not_panics() {
         view::html(&m, &hoop, &Page::default()),
         Err(ViewError::Length { .. })
     ));
-    assert!(matches!(view::icon(&m, &hoop, 16), Err(ViewError::Length { .. })));
+    assert!(matches!(
+        view::icon(&m, &hoop, 16),
+        Err(ViewError::Length { .. })
+    ));
     // A single frame is a still picture.
     let still = Trajectory::from_angles(&m, &[0.0], &[0.5]).unwrap();
     assert!(view::html(&m, &still, &Page::default()).is_ok());

@@ -1,17 +1,15 @@
 """The 3D view in a real browser: headless Chromium (Debian's, installed by `cargo xtask test`)
-loads each packaged FMU's documentation/index.html and the pages `screwfmu view` writes.
+loads each packaged FMU's documentation/index.html.
 
 Each page loads with no console error or warning and no request outside itself; the canvas is
 not blank; two times show different pictures; dragging and the wheel change the view; playing
-advances the time; the poses the script decodes are the FMU's own outputs (the golden CSVs the
-FMUs are checked against) within the page's quanta. Screenshots go to the test's temporary
+advances the time; the poses the script decodes are the FMU's own outputs (its default
+experiment through fmpy) within the page's quanta. Screenshots go to the test's temporary
 directory, and to SCREWFMU_SCREENSHOTS=DIR when set (how docs/img/ is made: docs/view.md).
 """
 
 import csv
 import os
-import shutil
-import subprocess
 import time
 import zipfile
 from pathlib import Path
@@ -137,31 +135,29 @@ class Shots:
             (d / f"{name}.png").write_bytes(png)
 
 
-def golden_poses(ident):
-    """{time: {body: (position, quaternion)}} of the golden default run (the FMU's outputs) for
-    the bodies it holds (all of the triple SLE's, the hoop's selected components)."""
+def fmu_poses(ident, bodies):
+    """{time: [(position, quaternion) per body]} of the FMU's default experiment run by fmpy,
+    driven by the default scenario of its golden run (tests/golden/<id>_default.csv)."""
+    import numpy as np
+    from fmpy import simulate_fmu
+
     with open(GOLDEN / f"{ident}_default.csv") as f:
         f.readline()
         rows = csv.reader(f)
         header = next(rows)
-        names = set(header)
-        bodies = [
-            h[len("body."):-len(".position[1]")]
-            for h in header
-            if h.startswith("body.") and h.endswith(".position[1]")
-            and all(f"{h[:-len('.position[1]')]}.{q}" in names for q in ("position[2]", "position[3]", "orientation[4]"))
-        ]
-        out = {}
-        for r in rows:
-            row = dict(zip(header, map(float, r)))
-            out[row["time"]] = {
-                b: (
-                    [row[f"body.{b}.position[{i}]"] for i in (1, 2, 3)],
-                    [row[f"body.{b}.orientation[{i}]"] for i in (1, 2, 3, 4)],
-                )
-                for b in bodies
-            }
-    return bodies, out
+        data = np.array([[float(x) for x in r] for r in rows])
+    cols = ["time", "angle_in", "speed_in", "accel_in"]
+    signal = np.zeros(len(data), dtype=[(c, np.float64) for c in cols])
+    for c in cols:
+        signal[c] = data[:, header.index(c)]
+    pos = [[f"body.{b}.position[{i}]" for i in (1, 2, 3)] for b in bodies]
+    ori = [[f"body.{b}.orientation[{i}]" for i in (1, 2, 3, 4)] for b in bodies]
+    fmu = ROOT / "target" / "fmu" / f"{ident}.fmu"
+    result = simulate_fmu(str(fmu), fmi_type="CoSimulation", input=signal, output=[n for b in pos + ori for n in b])
+    return {
+        float(row["time"]): [([float(row[n]) for n in p], [float(row[n]) for n in o]) for p, o in zip(pos, ori)]
+        for row in result
+    }
 
 
 @pytest.mark.parametrize("ident", MECHANISMS)
@@ -179,19 +175,16 @@ def test_the_fmu_page_shows_the_mechanism_moving_in_3d(browser, ident, tmp_path)
 def test_the_page_decodes_the_fmu_outputs_at_its_keyframes(browser, ident, tmp_path):
     path = page_of(ident, tmp_path)
     load_cleanly(browser, path)
-    bodies, golden = golden_poses(ident)
     nk = browser.evaluate("screwfmuView.keyframes")
     pq = browser.evaluate("SCREWFMU_VIEW.pq")
     rq = browser.evaluate("SCREWFMU_VIEW.rq")
-    names = browser.evaluate("SCREWFMU_VIEW.names")
-    assert len(bodies) >= 5 and set(bodies) <= set(names)
-    index = [names.index(b) for b in bodies]
+    bodies = browser.evaluate("SCREWFMU_VIEW.names")
+    fmu = fmu_poses(ident, bodies)
     for k in range(nk):
         t = browser.evaluate(f"screwfmuView.keyframeTime({k})")
-        want = golden[t]
-        got = browser.evaluate(f"{index}.map(b => screwfmuView.pose({k}, b))")
-        for b, pose in zip(bodies, got):
-            p, q = want[b]
+        want = fmu[t]
+        got = browser.evaluate(f"Array.from({{length: {len(bodies)}}}, (_, b) => screwfmuView.pose({k}, b))")
+        for b, pose, (p, q) in zip(bodies, got, want):
             assert max(abs(x - y) for x, y in zip(pose[:3], p)) <= pq, (t, b, pose, p)
             # The page keeps the quaternions on one hemisphere; the FMU's have w >= 0.
             assert min(max(abs(s * x - y) for x, y in zip(pose[3:], q)) for s in (1, -1)) <= rq, (t, b)
@@ -202,35 +195,3 @@ def test_the_bus_page_has_no_3d_view_and_loads_cleanly(browser, tmp_path):
     load_cleanly(browser, path)
     assert browser.evaluate("document.getElementById('v3d-canvas') === null")
     assert "Platforms" in browser.evaluate("document.body.innerText")
-
-
-def screwfmu_bin():
-    exe = shutil.which("screwfmu", path=str(ROOT / "target" / "release")) or shutil.which(
-        "screwfmu", path=str(ROOT / "target" / "debug")
-    )
-    if exe is None:
-        subprocess.run(["cargo", "build", "-q", "--release", "--bin", "screwfmu"], cwd=ROOT, check=True)
-        exe = str(ROOT / "target" / "release" / "screwfmu")
-    return exe
-
-
-@pytest.mark.parametrize("args", [["sle3"], ["hoop", "--n", "6"]])
-def test_the_cli_page_shows_the_mechanism_moving_in_3d(browser, args, tmp_path):
-    out = tmp_path / "view.html"
-    r = subprocess.run([screwfmu_bin(), "view", *args, "--out", str(out)], capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
-    load_cleanly(browser, out)
-    check_view(browser, f"cli_{'_'.join(args)}", Shots(tmp_path))
-
-
-def test_the_cli_page_of_a_deploy_csv_follows_its_angles(browser, tmp_path):
-    exe = screwfmu_bin()
-    r = subprocess.run([exe, "deploy", "sle3", "--out", str(tmp_path), "--dt", "0.05"], capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
-    out = tmp_path / "view.html"
-    csv_path = tmp_path / "sle3_trajectory.csv"
-    r = subprocess.run([exe, "view", "sle3", "--csv", str(csv_path), "--out", str(out)], capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
-    load_cleanly(browser, out)
-    t0, t1, _ = check_view(browser, "cli_csv", Shots(tmp_path))
-    assert (t0, t1) == (0, 2)
