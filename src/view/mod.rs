@@ -65,6 +65,14 @@ pub enum ViewError {
         /// The value.
         value: f64,
     },
+    /// The model cannot be placed at a drive angle (loop closure failed there).
+    #[error("cannot place the mechanism at drive angle {angle} rad: {reason}")]
+    Place {
+        /// The angle (rad).
+        angle: f64,
+        /// Why, in words.
+        reason: String,
+    },
     /// A drive angle the model cannot be placed at.
     #[error("drive angle {angle} rad is outside the admissible range {range}")]
     Angle {

@@ -8,7 +8,8 @@
 
 use super::ViewError;
 use super::drawing::Drawing;
-use crate::model::{Model, Placement};
+use crate::kinematics;
+use crate::model::{Data, Model, Placement};
 use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
 /// Largest distance, as a fraction of the drawing's extent, between a vertex drawn from
@@ -35,7 +36,7 @@ pub struct Trajectory {
 
 impl Trajectory {
     /// The trajectory of `model` driven through `angles` (rad) at `times` (s), placed by the
-    /// model's geometry.
+    /// model's closed form or loop closure ([`kinematics::place_at_rest`]).
     pub fn from_angles(model: &Model, times: &[f64], angles: &[f64]) -> Result<Self, ViewError> {
         if times.len() != angles.len() {
             return Err(ViewError::Length {
@@ -45,7 +46,7 @@ impl Trajectory {
             });
         }
         let mut placements = Vec::with_capacity(times.len());
-        let mut placement = Placement::default();
+        let mut data = Data::new(model);
         for &q in angles {
             if !model.drive_range.contains(q) {
                 return Err(ViewError::Angle {
@@ -53,8 +54,11 @@ impl Trajectory {
                     range: model.drive_range.describe(),
                 });
             }
-            model.place(q, &mut placement);
-            placements.push(placement.clone());
+            kinematics::place_at_rest(model, &mut data, q).map_err(|e| ViewError::Place {
+                angle: q,
+                reason: e.to_string(),
+            })?;
+            placements.push(data.placement.clone());
         }
         Self::from_placements(model, times, angles, placements)
     }

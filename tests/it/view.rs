@@ -145,7 +145,8 @@ fn every_bar_passes_through_the_joints_of_its_body_and_every_hub_contains_them()
 
 /// A planar four-bar (ground, crank, coupler, rocker) with a pendulum hung on the coupler off
 /// its line, assembled at one configuration (SPEC §5's form): the drawing knows no mechanism.
-fn four_bar_with_pendulum() -> Model {
+/// (Its DOF is 2: the drawing needs only the described configuration.)
+fn four_bar_with_pendulum() -> (Model, Trajectory) {
     let body = |name: &str, com: [f64; 3]| AssemblyBody {
         name: name.into(),
         mass: 1.0,
@@ -183,14 +184,16 @@ fn four_bar_with_pendulum() -> Model {
         max: 1.5,
         gravity: Vector3::new(0.0, 0.0, -9.81),
     };
-    assembly::build(&a).unwrap()
+    let model = assembly::build(&a).unwrap();
+    let reference = assembly::reference_placement(&a);
+    let traj = Trajectory::from_placements(&model, &[0.0], &[1.0], vec![reference]).unwrap();
+    (model, traj)
 }
 
 #[test]
 fn any_mechanism_is_drawn_from_its_joints_struts_for_off_line_joints_a_bar_to_the_com_for_one_joint()
  {
-    let m = four_bar_with_pendulum();
-    let traj = Trajectory::from_angles(&m, &[0.0, 1.0], &[1.0, 1.0]).unwrap();
+    let (m, traj) = four_bar_with_pendulum();
     let d = traj.drawing(&m);
     assert_eq!((d.hubs, d.bars), (0, 5));
     // The ground is the base bar A–D on its plate; the crank carries the drive pin.
