@@ -442,3 +442,93 @@ fn bad_motions_are_errors_not_panics() {
     let still = Trajectory::from_angles(&m, &[0.0], &[0.5]).unwrap();
     assert!(view::html(&m, &still, &Page::default()).is_ok());
 }
+
+#[test]
+fn a_mechanism_placed_by_loop_closure_is_drawn_and_moves_as_its_closed_form() {
+    // The triple SLE written as an assembly (what `screwfmu describe` and a mechanism file
+    // give) is placed by loop closure; its drawing and motion are the built-in's.
+    let (m, closed) = sle3_motion();
+    let mut data = screwfmu::model::Data::new(&m);
+    screwfmu::kinematics::update(&m, &mut data, 0.4).unwrap();
+    let a = Assembly::from_model(&m, &data, 0.05, 1.55);
+    let fm = assembly::build(&a).unwrap();
+    let k: Vec<usize> = (0..closed.len()).step_by(20).collect();
+    let times: Vec<f64> = k.iter().map(|&i| closed.times[i]).collect();
+    let angles: Vec<f64> = k.iter().map(|&i| closed.angles[i]).collect();
+    let traj = Trajectory::from_angles(&fm, &times, &angles).unwrap();
+    for (j, &i) in k.iter().enumerate() {
+        for b in 0..m.nbodies() {
+            let (p, q) = (
+                traj.poses[j][b].translation.vector,
+                closed.poses[i][b].translation.vector,
+            );
+            assert!((p - q).norm() < 1e-9, "body {b} at t = {}", closed.times[i]);
+        }
+    }
+    let d = traj.drawing(&fm);
+    assert_eq!((d.hubs, d.bars), (6, 6));
+    let html = view::html(&fm, &traj, &Page::default()).unwrap();
+    assert!(html.contains("12 bodies (6 bars, 6 hubs)"));
+}
+
+#[test]
+fn screwfmu_view_writes_the_page_and_a_bad_csv_is_one_line_with_exit_2() {
+    let dir = std::env::temp_dir().join(format!("screwfmu-view-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_screwfmu"))
+            .args(args)
+            .env("RUST_BACKTRACE", "1")
+            .output()
+            .unwrap()
+    };
+    let out = dir.join("sub/sle3.html");
+    let o = run(&["view", "sle3", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = std::fs::read_to_string(&out).unwrap();
+    assert!(html.contains("<canvas id=\"v3d-canvas\"") && html.contains("201 frames"));
+    // A CSV's drive angles: the motion it holds.
+    let csv = dir.join("m.csv");
+    std::fs::write(&csv, "time [s],beta [rad]\n0,0.2\n0.5,0.4\n1,0.6\n").unwrap();
+    let o = run(&[
+        "view",
+        "sle3",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        std::fs::read_to_string(&out)
+            .unwrap()
+            .contains("3 frames from t = 0 s to 1 s")
+    );
+    for (text, says) in [
+        ("time,speed\n0,1\n", "no drive-angle column"),
+        (
+            "time,beta\n0,0.2\n1,x\n",
+            "line 3: drive angle 'x' is not a finite number",
+        ),
+        ("time,beta\n0,0.2\n1,3\n", "outside the admissible range"),
+        ("time,beta\n1,0.2\n0,0.3\n", "times must increase"),
+    ] {
+        std::fs::write(&csv, text).unwrap();
+        let o = run(&[
+            "view",
+            "sle3",
+            "--csv",
+            csv.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{text}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(says), "{text}: {err}");
+    }
+    let o = run(&["view", "hoop", "--n", "2"]);
+    assert_eq!(o.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,5 +1,5 @@
 """The 3D view in a real browser: headless Chromium (Debian's, installed by `cargo xtask test`)
-loads each packaged FMU's documentation/index.html.
+loads each packaged FMU's documentation/index.html and the pages `screwfmu view` writes.
 
 Each page loads with no console error or warning and no request outside itself; the canvas is
 not blank; two times show different pictures; dragging and the wheel change the view; playing
@@ -10,6 +10,7 @@ directory, and to SCREWFMU_SCREENSHOTS=DIR when set (how docs/img/ is made: docs
 
 import csv
 import os
+import subprocess
 import time
 import zipfile
 from pathlib import Path
@@ -195,3 +196,31 @@ def test_the_bus_page_has_no_3d_view_and_loads_cleanly(browser, tmp_path):
     load_cleanly(browser, path)
     assert browser.evaluate("document.getElementById('v3d-canvas') === null")
     assert "Platforms" in browser.evaluate("document.body.innerText")
+
+
+def screwfmu_bin():
+    """The CLI, built (debug, incremental: quick when up to date) so that it is never stale."""
+    subprocess.run(["cargo", "build", "-q", "--bin", "screwfmu"], cwd=ROOT, check=True, timeout=1800)
+    return str(ROOT / "target" / "debug" / "screwfmu")
+
+
+@pytest.mark.parametrize("args", [["sle3"], ["hoop", "--n", "6"]])
+def test_the_cli_page_shows_the_mechanism_moving_in_3d(browser, args, tmp_path):
+    out = tmp_path / "view.html"
+    r = subprocess.run([screwfmu_bin(), "view", *args, "--out", str(out)], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    load_cleanly(browser, out)
+    check_view(browser, f"cli_{'_'.join(args)}", Shots(tmp_path))
+
+
+def test_the_cli_page_of_a_deploy_csv_follows_its_angles(browser, tmp_path):
+    exe = screwfmu_bin()
+    r = subprocess.run([exe, "deploy", "sle3", "--out", str(tmp_path), "--dt", "0.05"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "view.html"
+    csv_path = tmp_path / "sle3_trajectory.csv"
+    r = subprocess.run([exe, "view", "sle3", "--csv", str(csv_path), "--out", str(out)], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    load_cleanly(browser, out)
+    t0, t1, _ = check_view(browser, "cli_csv", Shots(tmp_path))
+    assert (t0, t1) == (0, 2)

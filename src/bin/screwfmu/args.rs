@@ -12,6 +12,8 @@ pub enum Verb {
     Mobility,
     /// Default deployment scenario to CSV and plots.
     Deploy,
+    /// The page with the 3D view of a motion (`view.rs`).
+    View,
 }
 
 /// Which mechanism.
@@ -67,12 +69,24 @@ pub const COMMANDS: &[CommandSpec] = &[
         mech: Mech::Hoop,
         summary: "default deployment of the double-hoop truss (cycloidal 10° -> 118° in 120 s) to CSV and SVG plots",
     },
+    CommandSpec {
+        verb: Verb::View,
+        mech: Mech::Sle3,
+        summary: "the self-contained HTML page with the 3D view of the triple-SLE unit moving through its default scenario or a CSV's drive angles",
+    },
+    CommandSpec {
+        verb: Verb::View,
+        mech: Mech::Hoop,
+        summary: "the self-contained HTML page with the 3D view of the double-hoop truss moving through its default scenario or a CSV's drive angles",
+    },
 ];
 
 const MOBILITY_SLE3: (Verb, Mech) = (Verb::Mobility, Mech::Sle3);
 const MOBILITY_HOOP: (Verb, Mech) = (Verb::Mobility, Mech::Hoop);
 const DEPLOY_SLE3: (Verb, Mech) = (Verb::Deploy, Mech::Sle3);
 const DEPLOY_HOOP: (Verb, Mech) = (Verb::Deploy, Mech::Hoop);
+const VIEW_SLE3: (Verb, Mech) = (Verb::View, Mech::Sle3);
+const VIEW_HOOP: (Verb, Mech) = (Verb::View, Mech::Hoop);
 
 /// The options.
 pub const FLAGS: &[FlagSpec] = &[
@@ -87,7 +101,7 @@ pub const FLAGS: &[FlagSpec] = &[
     FlagSpec {
         name: "--n",
         value: "N",
-        commands: &[MOBILITY_HOOP, DEPLOY_HOOP],
+        commands: &[MOBILITY_HOOP, DEPLOY_HOOP, VIEW_HOOP],
         help: "number of sides of the hoop, an integer >= 3",
     },
     FlagSpec {
@@ -109,6 +123,20 @@ pub const FLAGS: &[FlagSpec] = &[
         value: "DIR",
         commands: &[DEPLOY_SLE3, DEPLOY_HOOP],
         help: "output directory, created if missing",
+    },
+    FlagSpec {
+        name: "--out",
+        value: "X.html",
+        commands: &[VIEW_SLE3, VIEW_HOOP],
+        help: "the page to write (its directory is created if missing)",
+    },
+    FlagSpec {
+        name: "--csv",
+        value: "FILE",
+        commands: &[VIEW_SLE3, VIEW_HOOP],
+        help: "a CSV of screwfmu deploy or of an FMU run whose time ('time' or 't') and drive-angle \
+               ('beta', 'theta', 'angle' or 'q') columns give the motion to show; without it, the \
+               default scenario",
     },
     FlagSpec {
         name: "--dt",
@@ -186,6 +214,8 @@ pub enum Command {
     MobilityHoop(HoopMobilityArgs),
     /// `deploy hoop`.
     DeployHoop(HoopDeployArgs),
+    /// `view sle3|hoop`.
+    View(crate::view::ViewArgs),
 }
 
 const SEE_HELP: &str = "see 'screwfmu --help'";
@@ -207,6 +237,7 @@ pub fn parse(args: &[String]) -> Result<Command, CliError> {
     let verb = match verb_arg.as_str() {
         "mobility" => Verb::Mobility,
         "deploy" => Verb::Deploy,
+        "view" => Verb::View,
         other => {
             return Err(CliError::usage(format!(
                 "unknown command '{other}': expected 'mobility' or 'deploy'; {SEE_HELP}"
@@ -269,6 +300,20 @@ pub fn parse(args: &[String]) -> Result<Command, CliError> {
             n,
             out: parse_out(get("--out"), "out/hoop")?,
         }),
+        (Verb::View, mech) => Command::View(crate::view::ViewArgs {
+            source: match mech {
+                Mech::Sle3 => crate::view::Source::Sle3,
+                Mech::Hoop => crate::view::Source::Hoop(n),
+            },
+            csv: get("--csv").map(PathBuf::from),
+            out: parse_out(
+                get("--out"),
+                match mech {
+                    Mech::Sle3 => "out/view/sle3.html",
+                    Mech::Hoop => "out/view/hoop.html",
+                },
+            )?,
+        }),
     })
 }
 
@@ -292,7 +337,12 @@ fn collect_flags(
             Some((n, v)) => (n, Some(v.to_string())),
             None => (arg.as_str(), None),
         };
-        let Some(spec) = FLAGS.iter().find(|f| f.name == name) else {
+        // NOTE: an option may have one spec per group of commands (`--out DIR`, `--out X.html`).
+        let Some(spec) = FLAGS
+            .iter()
+            .filter(|f| f.name == name)
+            .max_by_key(|f| f.commands.contains(&(verb, mech)))
+        else {
             return Err(CliError::usage(format!(
                 "unknown option '{name}' for '{command}' (its options: {}); {SEE_HELP}",
                 options_of(verb, mech)
@@ -328,6 +378,7 @@ fn command_name(verb: Verb, mech: Mech) -> String {
     let v = match verb {
         Verb::Mobility => "mobility",
         Verb::Deploy => "deploy",
+        Verb::View => "view",
     };
     let m = match mech {
         Mech::Sle3 => "sle3",
@@ -487,7 +538,7 @@ pub fn help(hoop_available: bool) -> String {
     for f in FLAGS {
         s.push_str(&format!("    {} {}\n", f.name, f.value));
         s.push_str(&wrap(
-            &format!("{} (default {})", f.help, default_of(f.name)),
+            &format!("{} (default {})", f.help, default_of(f.name, f.value)),
             8,
             92,
         ));
@@ -518,13 +569,14 @@ pub fn help(hoop_available: bool) -> String {
 }
 
 /// The default of an option, in words, from the constants the commands use.
-fn default_of(flag: &str) -> String {
+fn default_of(flag: &str, value: &str) -> String {
     let hoop = screwfmu::mechanisms::double_hoop::DoubleHoopParams::default();
     match flag {
         "--beta" => format!("{DEFAULT_BETA}"),
         "--n" => format!("{}", hoop.sides),
         "--theta" => format!("{}", crate::hoop::DEFAULT_THETA_DEG),
         "--part" => "hoop".into(),
+        "--out" if value == "X.html" => "out/view/sle3.html or out/view/hoop.html".into(),
         "--out" => "out/sle3 or out/hoop".into(),
         "--dt" => format!("{DEFAULT_DT}"),
         _ => "none".into(),

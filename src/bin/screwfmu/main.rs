@@ -5,10 +5,11 @@
 //! screwfmu mobility hoop [--n N] [--theta DEG] [--part hoop|one-sector|two-sectors]
 //! screwfmu deploy sle3 [--out DIR] [--dt S]
 //! screwfmu deploy hoop [--n N] [--out DIR]
+//! screwfmu view sle3|hoop [--n N] [--csv FILE] [--out X.html]
 //! ```
 //! Modules: `args` (the command and option tables, parsing, `--help`), `error` (the one error
 //! type and its exit codes), `sle3` (the triple-SLE commands), `hoop` (the double hoop's),
-//! `table` (CSV), `plot` (SVG line charts). Results go to stdout, one-line errors to stderr;
+//! `table` (CSV), `plot` (SVG line charts), `view` (the 3D page). Results go to stdout, one-line errors to stderr;
 //! exit status 0, 2 (bad arguments or output, missing command) or 1 (computation failed).
 
 mod args;
@@ -20,6 +21,7 @@ mod plot;
 mod sle3;
 mod summary;
 mod table;
+mod view;
 
 use args::Command;
 use error::CliError;
@@ -63,5 +65,6 @@ fn run(argv: &[String]) -> Result<String, CliError> {
         Command::DeploySle3 { out, dt } => sle3::deploy(&out, dt),
         Command::MobilityHoop(a) => hoop::mobility(&a),
         Command::DeployHoop(a) => hoop::deploy(&a),
+        Command::View(a) => view::view(&a),
     }
 }
