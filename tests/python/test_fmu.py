@@ -100,6 +100,7 @@ def test_zip_is_a_proper_fmu(ident):
             "modelDescription.xml",
             f"binaries/linux64/{ident}.so",
             "documentation/index.html",
+            "model.png",
             "resources/model.toml",
         }
         assert f'model = "{ident}"' in z.read("resources/model.toml").decode()
