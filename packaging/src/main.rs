@@ -15,6 +15,7 @@
 //! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv,
 //!   Debian's Chromium when missing (the browser test) and `pytest tests/python`, and the second
 //!   importer's tests (`tests/fmi-crate`, the `fmi` crate; libclang-dev installed when missing).
+//! - `cargo xtask fmi-crate`: those last tests alone (after `cargo xtask fmu`).
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
 
@@ -43,7 +44,8 @@ fn main() -> ExitCode {
         Some("fmu") => parse_fmu_options(&args[1..]).and_then(|o| build_fmus(&o).map(|_| ())),
         Some("run") => run_main_job(),
         Some("test") => run_tests(),
-        _ => Err("usage: cargo xtask fmu [--hoop-n N] | run | test".into()),
+        Some("fmi-crate") => extras::fmi_crate_tests(),
+        _ => Err("usage: cargo xtask fmu [--hoop-n N] | run | test | fmi-crate".into()),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
