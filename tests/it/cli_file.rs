@@ -398,24 +398,204 @@ fn bad_arguments_of_the_file_commands_exit_2() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-#[test]
-fn deploy_and_other_angles_wait_for_the_loop_closure_solver() {
-    // NOTE: until the position solver is in, the engine places a file's mechanism only at its
-    // described angle; the commands say so (exit 1) instead of printing numbers of that one
-    // configuration for every angle.
-    for name in EXAMPLES {
-        let o = screwfmu(&["deploy", &example_str(name), "--out", "/nonexistent/never"]);
-        assert_eq!(o.status.code(), Some(1), "{name}: {}", stderr(&o));
-        let err = stderr(&o);
-        assert_eq!(err.lines().count(), 1, "{err}");
-        assert!(
-            err.contains("needs the loop-closure position solver"),
-            "{err}"
-        );
+/// The CSV a `deploy` wrote: header and rows.
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+    let k = header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name}"));
+    rows.iter().map(|r| r[k]).collect()
+}
+
+/// The power balance `T q̇ = d(K + V)/dt` on the CSV's output grid, by central differences
+/// (O(dt²)): the largest mismatch relative to the largest `|T q̇|`.
+fn power_balance(header: &[String], rows: &[Vec<f64>]) -> f64 {
+    let t = column(header, rows, "time [s]");
+    let torque = column(header, rows, "torque [N*m]");
+    let speed = column(header, rows, "speed [rad/s]");
+    let k = column(header, rows, "kinetic_energy [J]");
+    let v = column(header, rows, "potential_energy [J]");
+    let (mut worst, mut max_power) = (0.0f64, 0.0f64);
+    for i in 1..t.len() - 1 {
+        let rate = (k[i + 1] + v[i + 1] - k[i - 1] - v[i - 1]) / (t[i + 1] - t[i - 1]);
+        let power = torque[i] * speed[i];
+        worst = worst.max((power - rate).abs());
+        max_power = max_power.max(power.abs());
     }
-    let o = screwfmu(&["mobility", &example_str("sle3.toml"), "--angle", "0.5"]);
-    assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("needs the loop-closure position solver"));
+    worst / max_power
+}
+
+/// Central differences over 200 output intervals of a smooth deployment: the O(dt²) error of
+/// d(K+V)/dt is about (2π/200)²/6 ≈ 2e-4 of the peak power for a cycloid; a torque wrong by a
+/// part in a thousand would show.
+const POWER_BALANCE: f64 = 1e-3;
+
+#[test]
+fn deploy_every_example_file_writes_csv_and_plots_with_power_balance() {
+    let dir = scratch("deploy-files");
+    for name in EXAMPLES {
+        let out = dir.join(name.trim_end_matches(".toml"));
+        let o = screwfmu(&["deploy", &example_str(name), "--out", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let summary = stdout(&o);
+        let f = screwfmu::mechanisms::file::parse(
+            &std::fs::read_to_string(example(name)).unwrap(),
+            name,
+        )
+        .unwrap();
+        let a = f.assembly();
+        let (header, rows) = read_csv(&out.join(format!("{}_trajectory.csv", a.name)));
+        let nrows = if f.ends_at_stop() { 200 } else { 201 };
+        assert_eq!(rows.len(), nrows, "{name}");
+        assert_eq!(header.len(), 7 + 15 * a.bodies.len(), "{name}");
+        assert!(rows.iter().all(|r| r.len() == header.len()));
+        let b = &a.bodies[1].name;
+        for col in [
+            "time [s]".to_string(),
+            "angle [rad]".into(),
+            "accel [rad/s^2]".into(),
+            format!("{b}.pos_x [m]"),
+            format!("{b}.omega_z [rad/s]"),
+            format!("{b}.acc_y [m/s^2]"),
+        ] {
+            assert!(header.contains(&col), "{name}: no {col}");
+        }
+        // The motion is the file's cycloid, from drive.angle to scenario.to at rest.
+        let q = column(&header, &rows, "angle [rad]");
+        let t = column(&header, &rows, "time [s]");
+        assert_eq!(q[0], a.drive_angle);
+        assert_eq!(q[100], f.motion(t[100]).0);
+        assert_eq!(*t.last().unwrap(), f.scenario().duration);
+        let balance = power_balance(&header, &rows);
+        assert!(balance < POWER_BALANCE, "{name}: power balance {balance:e}");
+        assert!(summary.contains("power balance:"), "{summary}");
+        for plot in ["drive", "torque", "energy", "body_speeds"] {
+            let svg = std::fs::read_to_string(out.join(format!("{}_{plot}.svg", a.name))).unwrap();
+            assert!(
+                svg.starts_with("<svg") && svg.contains("</svg>"),
+                "{name} {plot}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The file path reproduces the closed-form built-ins to rounding, far below 1e-9 (SPEC §5).
+const FILE_VS_BUILT_IN: f64 = 1e-9;
+
+#[test]
+fn deploy_of_the_described_built_ins_agrees_with_their_closed_forms() {
+    use screwfmu::mechanisms::{double_hoop as dh, sle3};
+    use screwfmu::model::{Data, Model};
+    use screwfmu::{dynamics, kinematics};
+    let dir = scratch("deploy-builtins");
+    let cases: [(&str, &str, Model); 2] = [
+        (
+            "sle3.toml",
+            "TripleSLE_file",
+            sle3::build(&sle3::TripleSleParams::default()).unwrap(),
+        ),
+        (
+            "hoop12.toml",
+            "DoubleHoop12_file",
+            dh::build(&dh::DoubleHoopParams::default()).unwrap(),
+        ),
+    ];
+    for (file, name, model) in cases {
+        let out = dir.join(name);
+        let o = screwfmu(&["deploy", &example_str(file), "--out", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{file}: {}", stderr(&o));
+        let (header, rows) = read_csv(&out.join(format!("{name}_trajectory.csv")));
+        let col = |c: &str| column(&header, &rows, c);
+        let (q, qd, qdd) = (
+            col("angle [rad]"),
+            col("speed [rad/s]"),
+            col("accel [rad/s^2]"),
+        );
+        let (torque, kinetic) = (col("torque [N*m]"), col("kinetic_energy [J]"));
+        let mut data = Data::new(&model);
+        for k in (10..rows.len()).step_by(40) {
+            kinematics::update(&model, &mut data, q[k]).unwrap();
+            let t = dynamics::inverse_dynamics(&model, &data, qd[k], qdd[k]);
+            let e = dynamics::kinetic_energy(&model, &data, qd[k]);
+            assert!(
+                (torque[k] - t).abs() <= FILE_VS_BUILT_IN * t.abs().max(1e-3),
+                "{file} row {k}: torque {} from the file, {t} closed form",
+                torque[k]
+            );
+            assert!(
+                (kinetic[k] - e).abs() <= FILE_VS_BUILT_IN * e,
+                "{file} row {k}: K {} from the file, {e} closed form",
+                kinetic[k]
+            );
+            // A moving body's centre of mass, world frame (the file's frame is the built-in's).
+            let b = model.bodies.len() - 1;
+            let x = col(&format!("{}.pos_x [m]", model.bodies[b].name))[k];
+            let want = data.placement.poses[b].translation.vector.x;
+            assert!(
+                (x - want).abs() <= FILE_VS_BUILT_IN,
+                "{file} row {k}: x {x} vs {want}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_scenario_through_a_singular_configuration_stops_naming_q_the_loop_and_the_residual() {
+    // The triple-SLE's file with its range widened past the flat position (β = π/2).
+    let dir = scratch("through-flat");
+    let text = std::fs::read_to_string(example("sle3.toml"))
+        .unwrap()
+        .replace("max = 1.5707963267948966", "max = 2.0")
+        .replace("to = 1.5161468365471424", "to = 1.9");
+    let path = dir.join("sle3_past_flat.toml");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.join("out");
+    let o = screwfmu(&[
+        "deploy",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    for e in [
+        &format!(
+            "screwfmu: error: {}: the default scenario stops at t = ",
+            path.display()
+        ),
+        "singular configuration at q = 1.57079633",
+        "cut joint",
+        "residual",
+    ] {
+        assert!(err.contains(e), "'{e}' in: {err}");
+    }
+    assert!(
+        !out.join("TripleSLE_file_trajectory.csv").exists(),
+        "no half-written CSV"
+    );
+    // The mobility report at another angle: the mechanism is placed there by loop closure.
+    let o = screwfmu(&["mobility", path.to_str().unwrap(), "--angle", "1.2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r = stdout(&o);
+    assert_eq!(field(&r, "drive angle"), "1.200000000 rad");
+    assert_eq!((field(&r, "rank"), field(&r, "DOF")), ("14", "1"));
+    let o = screwfmu(&["mobility", path.to_str().unwrap(), "--angle", "1.8"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("cannot place the mechanism at drive angle q = 1.8 rad"));
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

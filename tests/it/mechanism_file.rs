@@ -141,7 +141,7 @@ fn the_four_bar_reads_with_its_values_and_defaults() {
     assert_eq!(f.extra()["vendor"]["revision"].as_integer(), Some(3));
     // DOF 1: usable for motion.
     let model = f.build_for_motion().unwrap();
-    let r = f.mobility(&model);
+    let r = f.mobility(&model).unwrap();
     assert_eq!((r.rank, r.dof, r.loops), (3, 1, 1));
 }
 
@@ -637,7 +637,7 @@ fn five_bar() -> String {
 fn a_file_with_dof_2_is_read_but_refused_for_motion_with_its_mobility_report() {
     let f = file::parse(&five_bar(), "fivebar.toml").unwrap();
     let model = f.build().unwrap();
-    let r = f.mobility(&model);
+    let r = f.mobility(&model).unwrap();
     assert_eq!((r.rank, r.dof, r.redundant), (3, 2, 3));
     let err = f.build_for_motion().unwrap_err();
     let msg = err.to_string();
@@ -680,7 +680,7 @@ fn chain(n: usize) -> String {
 #[test]
 fn issue_14_limits_on_size_bodies_and_joints() {
     // The limits leave room for the double hoop with N = 48 (864 bodies, 1296 joints).
-    const { assert!(MAX_BODIES >= 4 * 864 && MAX_JOINTS >= 4 * 1296) };
+    const { assert!(MAX_BODIES >= 4 * 864 && MAX_JOINTS >= 6 * 1296) };
     let p = DoubleHoopParams {
         sides: 48,
         ..DoubleHoopParams::default()
@@ -707,6 +707,18 @@ fn issue_14_limits_on_size_bodies_and_joints() {
         file::parse_bytes(big.as_bytes(), ORIGIN),
         Err(FileError::TooLarge { .. })
     ));
+    // Joints: two bodies joined by one joint more than the limit.
+    let mut many = chain(1);
+    for k in 1..=MAX_JOINTS {
+        many.push_str(&format!(
+            "[[joint]]\nname = \"extra{k}\"\nbodies = [\"ground\", \"b0\"]\npoint = [0.0, 0.0, 0.0]\naxis = [0.0, 0.0, 1.0]\n"
+        ));
+    }
+    expect_error_in(
+        &many,
+        "chain.toml",
+        &["the file has 8193 joints", "at most 8192"],
+    );
     // Too few: a mechanism needs a moving body and a joint.
     let lone = "name = \"X\"\nfixed = \"g\"\n[drive]\njoint = \"A\"\nangle = 0.0\nmin = -1.0\nmax = 1.0\n[[body]]\nname = \"g\"\n[[joint]]\nname = \"A\"\nbodies = [\"g\", \"g\"]\npoint = [0.0, 0.0, 0.0]\naxis = [0.0, 0.0, 1.0]\n";
     expect_error_in(
@@ -890,7 +902,7 @@ fn the_built_ins_as_files_have_the_spec_mobility() {
     for (d, (bodies, joints, loops, rank, dof)) in cases {
         let f = file::parse(&d.to_toml(), "built-in.toml").unwrap();
         let model = f.build_for_motion().unwrap();
-        let r = f.mobility(&model);
+        let r = f.mobility(&model).unwrap();
         assert_eq!(
             (r.bodies, r.joints, r.loops, r.rank, r.dof),
             (bodies, joints, loops, rank, dof),
@@ -1022,7 +1034,7 @@ fn every_example_has_dof_1_and_a_sane_scenario() {
     for (p, f) in &found {
         let a = f.assembly();
         let model = f.build_for_motion().unwrap_or_else(|e| panic!("{e}"));
-        let r = f.mobility(&model);
+        let r = f.mobility(&model).unwrap();
         assert!(r.dof == 1 && !r.singular, "{}: {r}", p.display());
         let s = f.scenario();
         assert!(
@@ -1120,7 +1132,7 @@ proptest! {
             Ok(f) => {
                 assert_round_trip(&f);
                 if let Ok(model) = f.build() {
-                    let _ = f.mobility(&model);
+                    let _ = f.mobility(&model).map(|r| r.dof);
                 }
             }
             Err(e) => {
@@ -1129,5 +1141,39 @@ proptest! {
                 prop_assert_eq!(msg.lines().count(), 1, "{}", msg);
             }
         }
+    }
+}
+
+/// Positions placed by loop closure (each cut joint closed to 1e-12 m) against a closed form:
+/// a few joints' errors add up.
+const CLOSED_FORM: f64 = 1e-11;
+
+#[test]
+fn the_hoberman_ring_deploys_radially_as_its_closed_form_says() {
+    // Its pivots stay on a circle of radius ρ = r sin(q/2) / sin(π/N) (the rhombi of side r
+    // have the half angle β = (π − q)/2 at the pivots and the chord 2 r cos β = 2ρ sin(π/N)).
+    let path = examples_dir().join("hoberman_ring6.toml");
+    let f = file::parse(&std::fs::read_to_string(&path).unwrap(), "ring").unwrap();
+    let model = f.build_for_motion().unwrap();
+    let (n, r) = (6.0, 0.5);
+    let h = |k: usize| f.joint_id(&format!("H{k}")).unwrap().index();
+    let mut d = Data::new(&model);
+    for q in [0.3, 1.0, 1.6, 2.2, 2.9] {
+        kinematics::update(&model, &mut d, q).unwrap();
+        let rho = r * (q / 2.0).sin() / (std::f64::consts::PI / n).sin();
+        let p = |k: usize| d.placement.joints[h(k)].point;
+        // Opposite pivots are a diameter apart; neighbours a chord.
+        let diameter = (p(3) - p(0)).norm();
+        let chord = (p(1) - p(0)).norm();
+        assert!(
+            (diameter - 2.0 * rho).abs() < 1e-9,
+            "q = {q}: {diameter} vs {}",
+            2.0 * rho
+        );
+        let want = 2.0 * rho * (std::f64::consts::PI / n).sin();
+        assert!(
+            (chord - want).abs() < 1e-9,
+            "q = {q}: chord {chord} vs {want}"
+        );
     }
 }

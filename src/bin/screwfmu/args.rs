@@ -144,7 +144,7 @@ pub const FLAGS: &[FlagSpec] = &[
         value: "RAD",
         commands: &[MOBILITY_FILE],
         help: "drive angle in rad (a number or a multiple of pi, as for --beta), in the file's \
-               (drive.min, drive.max); other angles than drive.angle need the loop-closure solver",
+               (drive.min, drive.max); the mechanism is placed there by loop closure",
     },
     FlagSpec {
         name: "--n",

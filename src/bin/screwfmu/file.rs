@@ -21,20 +21,6 @@ use std::path::Path;
 /// ends at an end stop).
 pub const INTERVALS: usize = 200;
 
-/// Whether the engine places a file's mechanism at other drive angles than the described one
-/// (the loop-closure position solver, issue 10 item 2). Until it does, `deploy FILE` and
-/// `mobility FILE --angle` at another angle refuse to run rather than print numbers of the
-/// described configuration for every angle.
-pub const CLOSURE_AVAILABLE: bool = false;
-
-/// The error of a command that needs the loop-closure solver in a build without it.
-fn needs_closure(what: &str) -> CliError {
-    CliError::Engine(format!(
-        "{what} needs the loop-closure position solver (placing the mechanism at other drive \
-         angles than the described one), which is not in this build yet"
-    ))
-}
-
 /// Bodies whose centre-of-mass speed `deploy FILE` plots: those with the largest peak speeds.
 const PLOTTED_BODIES: usize = 8;
 
@@ -63,26 +49,20 @@ fn input(e: file::FileError) -> CliError {
 pub fn mobility(path: &Path, angle: Option<f64>) -> Result<String, CliError> {
     let f = read(path)?;
     let a = f.assembly();
-    if let Some(q) = angle {
-        if !(q > a.min && q < a.max) {
-            return Err(CliError::usage(format!(
-                "--angle {q}: outside the file's admissible drive angles (drive.min, drive.max) = \
-                 ({}, {}) rad",
-                a.min, a.max
-            )));
-        }
-        if q != a.drive_angle && !CLOSURE_AVAILABLE {
-            return Err(needs_closure(&format!(
-                "--angle {q}: the mobility at another angle than the file's drive.angle = {} rad",
-                a.drive_angle
-            )));
-        }
+    let q = angle.unwrap_or(a.drive_angle);
+    if !(q > a.min && q < a.max) {
+        return Err(CliError::usage(format!(
+            "--angle {q}: outside the file's admissible drive angles (drive.min, drive.max) = \
+             ({}, {}) rad",
+            a.min, a.max
+        )));
     }
     let model = f.build().map_err(input)?;
-    let report = match angle {
-        Some(q) if q != a.drive_angle => kinematics::mobility(&model, &Data::new(&model), q),
-        _ => f.mobility(&model),
-    };
+    // NOTE: a failure to place the mechanism at another angle is the computation's (exit 1);
+    // at the described angle it cannot happen.
+    let report = f
+        .mobility_at(&model, q)
+        .map_err(|e| CliError::Engine(e.to_string()))?;
     Ok(render_mobility(&f, &report))
 }
 
@@ -145,7 +125,7 @@ fn sample(f: &MechanismFile, model: &Model, data: &mut Data, t: f64) -> Result<S
     let (q, qd, qdd) = f.motion(t);
     kinematics::update(model, data, q).map_err(|e| {
         CliError::Engine(format!(
-            "{}: the default scenario stops at t = {t} s (drive angle q = {q} rad): {e}",
+            "{}: the default scenario stops at t = {t} s (drive angle {q} rad): {e}",
             f.origin()
         ))
     })?;
@@ -322,9 +302,6 @@ fn charts(f: &MechanismFile, samples: &[Sample]) -> Vec<(String, Chart)> {
 pub fn deploy(path: &Path, out: &Path) -> Result<String, CliError> {
     let f = read(path)?;
     let model = f.build_for_motion().map_err(input)?;
-    if !CLOSURE_AVAILABLE {
-        return Err(needs_closure(&format!("deploy '{}'", path.display())));
-    }
     let name = &f.assembly().name;
     std::fs::create_dir_all(out).map_err(|e| CliError::output("create directory", out, e))?;
     let csv_path = out.join(format!("{name}_trajectory.csv"));

@@ -326,6 +326,16 @@ pub enum FileError {
         /// The engine's message.
         message: String,
     },
+    /// The engine cannot place the mechanism at a drive angle (a closure failure).
+    #[error("{at}: cannot place the mechanism at drive angle q = {q} rad: {message}")]
+    Placement {
+        /// The file.
+        at: Location,
+        /// The drive angle.
+        q: f64,
+        /// The engine's message (it names the loop and the residual).
+        message: String,
+    },
     /// The mechanism's DOF at the described configuration is not 1 (motion and packaging need 1).
     #[error("{at}: the mechanism has DOF {dof} at the described configuration (drive.angle = {q} rad{singular}): screw constraint rank {rank} of {joints} joints, {redundant} redundant constraints of {rows}; motion and packaging need DOF 1 (see 'screwfmu mobility')", dof = report.dof, q = report.q, rank = report.rank, joints = report.joints, redundant = report.redundant, rows = report.rows, singular = if report.singular { ", a singular configuration" } else { "" })]
     Dof {

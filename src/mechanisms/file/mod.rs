@@ -90,11 +90,10 @@ use std::f64::consts::PI;
 /// N = 48 written by `screwfmu describe` (864 bodies, 1296 joints).
 pub const MAX_FILE_BYTES: usize = 4 << 20;
 
-/// The most bodies a file may have: 4096, almost five times the double hoop with N = 48 (864).
-pub const MAX_BODIES: usize = 4096;
-
-/// The most joints a file may have: 6144, almost five times the double hoop with N = 48 (1296).
-pub const MAX_JOINTS: usize = 6144;
+/// The most bodies and joints a file may have are the engine's ([`assembly::MAX_BODIES`] = 4096,
+/// almost five times the double hoop with N = 48, 864 bodies; [`assembly::MAX_JOINTS`] = 8192,
+/// six times its 1296 joints), checked before any work per body or joint.
+pub use assembly::{MAX_BODIES, MAX_JOINTS};
 
 /// The largest magnitude of any number in a file (SI units): products and sums of thousands of
 /// such numbers (≤ 1e30 each) stay far from f64 overflow (1.8e308), so no computation on a valid
@@ -278,16 +277,25 @@ impl MechanismFile {
 
     /// The mobility report of `model` (built by [`MechanismFile::build`]) at the described
     /// configuration.
-    pub fn mobility(&self, model: &Model) -> MobilityReport {
+    pub fn mobility(&self, model: &Model) -> Result<MobilityReport, FileError> {
+        self.mobility_at(model, self.assembly.drive_angle)
+    }
+
+    /// The mobility report of `model` at drive angle `q`, placed there by loop closure.
+    pub fn mobility_at(&self, model: &Model, q: f64) -> Result<MobilityReport, FileError> {
         let data = Data::new(model);
-        kinematics::mobility(model, &data, self.assembly.drive_angle)
+        kinematics::mobility(model, &data, q).map_err(|e| FileError::Placement {
+            at: Location::file(&self.origin),
+            q,
+            message: e.to_string(),
+        })
     }
 
     /// The model for motion and packaging: [`MechanismFile::build`], then DOF 1 at the described
     /// configuration (and not a singular one), or [`FileError::Dof`] with the mobility report.
     pub fn build_for_motion(&self) -> Result<Model, FileError> {
         let model = self.build()?;
-        let report = self.mobility(&model);
+        let report = self.mobility(&model)?;
         if report.dof == 1 && !report.singular {
             Ok(model)
         } else {
