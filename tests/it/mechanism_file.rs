@@ -1166,13 +1166,13 @@ fn the_hoberman_ring_deploys_radially_as_its_closed_form_says() {
         let diameter = (p(3) - p(0)).norm();
         let chord = (p(1) - p(0)).norm();
         assert!(
-            (diameter - 2.0 * rho).abs() < 1e-9,
+            (diameter - 2.0 * rho).abs() < CLOSED_FORM,
             "q = {q}: {diameter} vs {}",
             2.0 * rho
         );
         let want = 2.0 * rho * (std::f64::consts::PI / n).sin();
         assert!(
-            (chord - want).abs() < 1e-9,
+            (chord - want).abs() < CLOSED_FORM,
             "q = {q}: chord {chord} vs {want}"
         );
     }
