@@ -63,6 +63,7 @@ def test_zip_holds_the_committed_description(fmu_path):
             "modelDescription.xml",
             f"binaries/linux64/{IDENT}.so",
             "documentation/index.html",
+            "model.png",
             "resources/model.toml",
         }
         assert z.read("resources/model.toml").decode().endswith(f'model = "{IDENT}"\n')

@@ -9,11 +9,13 @@
 //! screwfmu deploy FILE [--out DIR]
 //! screwfmu describe sle3 [--out FILE]
 //! screwfmu describe hoop [--n N] [--part PART] [--out FILE]
+//! screwfmu view sle3|hoop [--n N] [--csv FILE] [--out X.html]
 //! ```
 //! Modules: `args` (the command and option tables, parsing, `--help`), `error` (the one error
 //! type and its exit codes), `sle3` (the triple-SLE commands), `hoop` (the double hoop's),
 //! `file` (a mechanism file's), `describe` (the built-ins as mechanism files), `table` (CSV),
-//! `plot` (SVG line charts), `summary` (what deployments' summaries share). Results go to stdout, one-line errors to stderr;
+//! `plot` (SVG line charts), `summary` (what deployments' summaries share), `view` (the 3D
+//! page). Results go to stdout, one-line errors to stderr;
 //! exit status 0, 2 (bad arguments or output, missing command) or 1 (computation failed).
 
 mod args;
@@ -27,6 +29,7 @@ mod plot;
 mod sle3;
 mod summary;
 mod table;
+mod view;
 
 use args::Command;
 use error::CliError;
@@ -74,5 +77,6 @@ fn run(argv: &[String]) -> Result<String, CliError> {
         Command::DeployFile { path, out } => file::deploy(&path, &out),
         Command::DescribeSle3 { out } => describe::sle3(out.as_deref()),
         Command::DescribeHoop { n, part, out } => describe::hoop(n, part, out.as_deref()),
+        Command::View(a) => view::view(&a),
     }
 }
