@@ -7,9 +7,11 @@
 //!   and the registry of the built-ins ([`catalogue::MechanismKind`]).
 //! - [`params`]: design parameters declared once ([`crate::parameters!`]).
 //! - [`assembly`]: any mechanism described assembled at one drive angle (SPEC §5).
+//! - [`file`]: mechanism files (SPEC §5), TOML text read into an assembly and written back.
 
 pub mod assembly;
 pub mod catalogue;
 pub mod double_hoop;
+pub mod file;
 pub mod params;
 pub mod sle3;
