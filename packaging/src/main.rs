@@ -3,19 +3,25 @@
 //! - `cargo xtask fmu [--hoop-n N]`: release-builds the one FMU binary (it serves every model,
 //!   choosing by the `resources/model.toml` of the FMU it sits in) and zips it deterministically
 //!   into each FMU with its `modelDescription.xml` (rendered from the rlib: the same string as the
-//!   committed file), `resources/model.toml` and `documentation/index.html`, into
-//!   `target/fmu/<modelIdentifier>.fmu`.
+//!   committed file), `resources/model.toml`, `documentation/index.html` (with the 3D view) and
+//!   `model.png`, into `target/fmu/<modelIdentifier>.fmu`; the binary without its debug info,
+//!   which stays in `target/fmu/debug/` (module `strip`).
 //! - `cargo xtask run`: the README's main job: the FMUs, the CLI's default deployments into
 //!   `out/`, each FMU's default experiment through fmpy into `out/fmu/` (CSV and SVG plots), and
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
 //!   attitude-coupling example `examples/attitude_coupling.py` (hoop on the spacecraft bus, both
-//!   drives) into `out/coupling/`.
-//! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv and
-//!   `pytest tests/python`.
+//!   drives) into `out/coupling/`; each FMU's page with its 3D view goes to `out/view/`; and a
+//!   small design sweep on Dask (`examples/sweep.py`) into `out/sweep/`.
+//! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv,
+//!   Debian's Chromium when missing (the browser test) and `pytest tests/python`, and the second
+//!   importer's tests (`tests/fmi-crate`, the `fmi` crate; libclang-dev installed when missing).
+//! - `cargo xtask fmi-crate`: those last tests alone (after `cargo xtask fmu`).
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
 
 mod doc;
+mod extras;
+mod strip;
 
 use screwfmu::fmi2::unit::{Served, Table};
 use screwfmu::sim::{DEFAULT_HOOP_SIDES, Mechanism, MechanismKind};
@@ -41,8 +47,10 @@ fn main() -> ExitCode {
         }),
         Some("run") => run_main_job(),
         Some("test") => run_tests(),
+        Some("fmi-crate") => extras::fmi_crate_tests(),
         _ => Err(
-            "usage: cargo xtask fmu [--hoop-n N | --mechanism FILE [--out PATH]] | run | test"
+            "usage: cargo xtask fmu [--hoop-n N | --mechanism FILE [--out PATH]] | run | test \
+                  | fmi-crate"
                 .into(),
         ),
     };
@@ -150,8 +158,20 @@ fn run(cmd: &mut Command, what: &str) -> Res<()> {
 }
 
 fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
-    let binary = read_binary(&build_binary()?)?;
-    build_fmus_with(o, &binary)
+    build_fmus_with(o, &fmu_binary()?)
+}
+
+/// The binary every FMU carries: built once, without debug info (kept beside it in `target/`).
+fn fmu_binary() -> Res<Vec<u8>> {
+    let so = build_binary()?;
+    let stripped = strip::strip_binary(&so)?;
+    let binary = read_binary(&stripped.binary)?;
+    println!(
+        "xtask: the FMU binary without debug info: {} bytes (debug info in {})",
+        binary.len(),
+        stripped.debug.display()
+    );
+    Ok(binary)
 }
 
 /// [`build_fmus`] with the binary already built.
@@ -200,7 +220,7 @@ fn example_files() -> Res<Vec<PathBuf>> {
 /// mechanism file, with one build of the binary. Returns the FMUs with their mechanisms (none
 /// for the bus).
 fn build_all_fmus() -> Res<Vec<(PathBuf, Option<Mechanism>)>> {
-    let binary = read_binary(&build_binary()?)?;
+    let binary = fmu_binary()?;
     let o = FmuOptions::default();
     let mut all: Vec<(PathBuf, Option<Mechanism>)> = build_fmus_with(&o, &binary)?
         .into_iter()
@@ -221,7 +241,7 @@ fn build_all_fmus() -> Res<Vec<(PathBuf, Option<Mechanism>)>> {
 /// `cargo xtask fmu --mechanism FILE [--out PATH]`: the FMU of a mechanism file (SPEC §5), with
 /// the file verbatim in its `resources/`, where the binary reads it at `fmi2Instantiate`.
 fn build_file_fmu(file: &Path, out: Option<&Path>) -> Res<PathBuf> {
-    let binary = read_binary(&build_binary()?)?;
+    let binary = fmu_binary()?;
     package_file_fmu(file, out, &binary).map(|r| r.0)
 }
 
@@ -270,10 +290,6 @@ fn package_fmu(
     path: &Path,
 ) -> Res<()> {
     let id = table.model_identifier();
-    let html = match table {
-        Table::Mechanism(t) => doc::index_html(t)?,
-        Table::Bus(t) => doc::bus_index_html(t),
-    };
     let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
         (
             "modelDescription.xml".into(),
@@ -281,8 +297,15 @@ fn package_fmu(
             0o644,
         ),
         (format!("binaries/linux64/{id}.so"), binary.to_vec(), 0o755),
-        ("documentation/index.html".into(), html.into_bytes(), 0o644),
     ];
+    // The page (with its 3D view) and the icon; the page lists the binaries' platforms.
+    let platforms = doc::platforms(entries.iter().map(|e| e.0.as_str()));
+    let (html, icon) = match table {
+        Table::Mechanism(t) => (doc::index_html(t, &platforms)?, doc::icon_png(t)?),
+        Table::Bus(t) => (doc::bus_index_html(t, &platforms), doc::bus_icon_png()?),
+    };
+    entries.push(("documentation/index.html".into(), html.into_bytes(), 0o644));
+    entries.push(("model.png".into(), icon, 0o644));
     for (name, bytes) in resources {
         entries.push((format!("resources/{name}"), bytes, 0o644));
     }
@@ -398,6 +421,8 @@ fn venv_python() -> Res<PathBuf> {
 fn run_main_job() -> Res<()> {
     let all = build_all_fmus()?;
     cli_deployments()?;
+    let paths: Vec<PathBuf> = all.iter().map(|f| f.0.clone()).collect();
+    write_view_pages(&paths)?;
     let py = venv_python()?;
     let out = root().join("out/fmu");
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -438,7 +463,59 @@ fn run_main_job() -> Res<()> {
             &format!("examples/attitude_coupling.py --drive {drive} (hoop on the spacecraft bus)"),
         )?;
     }
+    extras::small_sweep(&py)?;
     println!("xtask: main job done: FMUs in target/fmu/, results in out/");
+    Ok(())
+}
+
+/// `out/view/<modelIdentifier>.html`: each FMU's documentation page (its 3D view of the default
+/// scenario), as the FMU holds it.
+fn write_view_pages(fmus: &[PathBuf]) -> Res<()> {
+    use std::io::Read as _;
+    let dir = root().join("out/view");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    for fmu in fmus {
+        let open = |e: String| format!("{}: {e}", fmu.display());
+        let file = std::fs::File::open(fmu).map_err(|e| open(e.to_string()))?;
+        let mut zip = zip::ZipArchive::new(file).map_err(|e| open(e.to_string()))?;
+        let mut page = String::new();
+        zip.by_name("documentation/index.html")
+            .map_err(|e| open(e.to_string()))?
+            .read_to_string(&mut page)
+            .map_err(|e| open(e.to_string()))?;
+        let stem = fmu
+            .file_stem()
+            .map_or("fmu".into(), |s| s.to_string_lossy());
+        let path = dir.join(format!("{stem}.html"));
+        std::fs::write(&path, page).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    println!("xtask: wrote the FMUs' 3D pages into {}", dir.display());
+    Ok(())
+}
+
+/// Debian's Chromium for the browser test (tests/python/test_view.py): installed quietly with
+/// apt-get when missing (after `apt-get update` if the package lists do not have it yet).
+fn ensure_chromium() -> Res<()> {
+    const CHROMIUM: &str = "/usr/bin/chromium";
+    if Path::new(CHROMIUM).exists() {
+        return Ok(());
+    }
+    println!("xtask: installing chromium (apt-get) for the browser test");
+    let apt = |args: &[&str]| {
+        Command::new("apt-get")
+            .args(args)
+            .env("DEBIAN_FRONTEND", "noninteractive")
+            .stdout(std::process::Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success())
+    };
+    let installed = apt(&["install", "-y", "-qq", "chromium"])
+        || (apt(&["update", "-qq"]) && apt(&["install", "-y", "-qq", "chromium"]));
+    if !installed {
+        return Err(format!(
+            "cannot install chromium with apt-get (the browser test needs {CHROMIUM})"
+        ));
+    }
     Ok(())
 }
 
@@ -535,10 +612,12 @@ fn run_tests() -> Res<()> {
         "cargo test --workspace",
     )?;
     let py = venv_python()?;
+    ensure_chromium()?;
     run(
         Command::new(py).args(["-m", "pytest", "tests/python", "-q"]),
         "pytest tests/python",
     )?;
+    extras::fmi_crate_tests()?;
     println!("xtask: all tests passed");
     Ok(())
 }

@@ -35,7 +35,7 @@ impl Simulation {
         let mut data = Data::new(&model);
         finite("angle", q0)?;
         let (lo, hi) = mech.drive_limits;
-        if !model.drive_range.contains(q0) || !(q0 >= lo && q0 <= hi) {
+        if !(model.drive_range.contains(q0) && q0 >= lo && q0 <= hi) {
             let range = if model.drive_range.contains(q0) {
                 mech.drive_range_doc.clone()
             } else {

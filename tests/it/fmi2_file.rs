@@ -82,11 +82,8 @@ impl FileFmu {
     fn set(&self, name: &str, x: f64) {
         let v = self.vr(name);
         // SAFETY: live instance, one-element arrays.
-        assert_eq!(
-            unsafe { fmi2_set_real(self.c, &v, 1, &x) },
-            fmi2OK,
-            "{name}"
-        );
+        let s = unsafe { fmi2_set_real(self.c, &v, 1, &x) };
+        assert_eq!(s, fmi2OK, "{name}");
     }
 
     fn get(&self, names: &[&str]) -> Vec<f64> {
@@ -217,10 +214,8 @@ fn agree_with_the_built_in(name: &str, kind: MechanismKind, drive_mode: i32) -> 
                 }
             }
             // SAFETY: live instance, one-element arrays.
-            assert_eq!(
-                unsafe { fmi2_set_integer(c, &mode_vr(table), 1, &1) },
-                fmi2OK
-            );
+            let s = unsafe { fmi2_set_integer(c, &mode_vr(table), 1, &1) };
+            assert_eq!(s, fmi2OK);
         }
         rows.push(run_abi(
             &api,
@@ -325,10 +320,8 @@ fn issue_10_a_file_fmu_state_restores_bit_for_bit() {
         f.set("speed_in", qd);
         f.set("accel_in", qdd);
         // SAFETY: live instance.
-        assert_eq!(
-            unsafe { fmi2_do_step(f.c, t0 + k as f64 * h, h, fmi2True) },
-            fmi2OK
-        );
+        let s = unsafe { fmi2_do_step(f.c, t0 + k as f64 * h, h, fmi2True) };
+        assert_eq!(s, fmi2OK);
         f.get(&["angle", "torque", "kineticEnergy", "base.torque[2]"])
     };
     for k in 0..10 {

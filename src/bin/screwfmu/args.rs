@@ -14,11 +14,13 @@ pub enum Verb {
     Deploy,
     /// A built-in mechanism written as a mechanism file.
     Describe,
+    /// The page with the 3D view of a motion (`view.rs`).
+    View,
 }
 
 impl Verb {
     /// Every verb, in the order of `--help`.
-    const ALL: [Verb; 3] = [Verb::Mobility, Verb::Deploy, Verb::Describe];
+    const ALL: [Verb; 4] = [Verb::Mobility, Verb::Deploy, Verb::Describe, Verb::View];
 
     /// The word on the command line.
     fn word(self) -> &'static str {
@@ -26,6 +28,7 @@ impl Verb {
             Verb::Mobility => "mobility",
             Verb::Deploy => "deploy",
             Verb::Describe => "describe",
+            Verb::View => "view",
         }
     }
 }
@@ -118,6 +121,16 @@ pub const COMMANDS: &[CommandSpec] = &[
         summary: "writes the double-hoop truss (SPEC §2 defaults) or a sub-assembly as a mechanism file, \
                   assembled at θ = 10°",
     },
+    CommandSpec {
+        verb: Verb::View,
+        mech: Mech::Sle3,
+        summary: "the self-contained HTML page with the 3D view of the triple-SLE unit moving through its default scenario or a CSV's drive angles",
+    },
+    CommandSpec {
+        verb: Verb::View,
+        mech: Mech::Hoop,
+        summary: "the self-contained HTML page with the 3D view of the double-hoop truss moving through its default scenario or a CSV's drive angles",
+    },
 ];
 
 const MOBILITY_SLE3: (Verb, Mech) = (Verb::Mobility, Mech::Sle3);
@@ -128,6 +141,8 @@ const MOBILITY_FILE: (Verb, Mech) = (Verb::Mobility, Mech::File);
 const DEPLOY_FILE: (Verb, Mech) = (Verb::Deploy, Mech::File);
 const DESCRIBE_SLE3: (Verb, Mech) = (Verb::Describe, Mech::Sle3);
 const DESCRIBE_HOOP: (Verb, Mech) = (Verb::Describe, Mech::Hoop);
+const VIEW_SLE3: (Verb, Mech) = (Verb::View, Mech::Sle3);
+const VIEW_HOOP: (Verb, Mech) = (Verb::View, Mech::Hoop);
 
 /// The options.
 pub const FLAGS: &[FlagSpec] = &[
@@ -144,12 +159,12 @@ pub const FLAGS: &[FlagSpec] = &[
         value: "RAD",
         commands: &[MOBILITY_FILE],
         help: "drive angle in rad (a number or a multiple of pi, as for --beta), in the file's \
-               (drive.min, drive.max); other angles than drive.angle need the loop-closure solver",
+               (drive.min, drive.max); the mechanism is placed there by loop closure",
     },
     FlagSpec {
         name: "--n",
         value: "N",
-        commands: &[MOBILITY_HOOP, DEPLOY_HOOP, DESCRIBE_HOOP],
+        commands: &[MOBILITY_HOOP, DEPLOY_HOOP, DESCRIBE_HOOP, VIEW_HOOP],
         help: "number of sides of the hoop, an integer >= 3",
     },
     FlagSpec {
@@ -163,7 +178,7 @@ pub const FLAGS: &[FlagSpec] = &[
         name: "--part",
         value: "PART",
         commands: &[MOBILITY_HOOP, DESCRIBE_HOOP],
-        help: "what to analyse: hoop (the closed double hoop), one-sector (one side of each hoop \
+        help: "the assembly to analyse or describe: hoop (the closed double hoop), one-sector (one side of each hoop \
                with the connected scissors at both ends) or two-sectors",
     },
     FlagSpec {
@@ -177,6 +192,20 @@ pub const FLAGS: &[FlagSpec] = &[
         value: "FILE",
         commands: &[DESCRIBE_SLE3, DESCRIBE_HOOP],
         help: "the mechanism file to write (its directory must exist); '-' or no --out writes to stdout",
+    },
+    FlagSpec {
+        name: "--out",
+        value: "X.html",
+        commands: &[VIEW_SLE3, VIEW_HOOP],
+        help: "the page to write (its directory is created if missing)",
+    },
+    FlagSpec {
+        name: "--csv",
+        value: "FILE",
+        commands: &[VIEW_SLE3, VIEW_HOOP],
+        help: "a CSV of screwfmu deploy or of an FMU run whose time ('time' or 't') and drive-angle \
+               ('beta', 'theta', 'angle' or 'q') columns give the motion to show; without it, the \
+               default scenario",
     },
     FlagSpec {
         name: "--dt",
@@ -282,6 +311,8 @@ pub enum Command {
         /// Where to write the file; `None`: stdout.
         out: Option<PathBuf>,
     },
+    /// `view sle3|hoop`.
+    View(crate::view::ViewArgs),
 }
 
 const SEE_HELP: &str = "see 'screwfmu --help'";
@@ -409,6 +440,25 @@ pub fn parse(args: &[String]) -> Result<Command, CliError> {
             part: part()?,
             out: parse_file_out(get("--out"))?,
         },
+        (Verb::View, m @ (Mech::Sle3 | Mech::Hoop)) => {
+            let hoop = m == Mech::Hoop;
+            Command::View(crate::view::ViewArgs {
+                source: if hoop {
+                    crate::view::Source::Hoop(n)
+                } else {
+                    crate::view::Source::Sle3
+                },
+                csv: get("--csv").map(PathBuf::from),
+                out: parse_out(
+                    get("--out"),
+                    if hoop {
+                        "out/view/hoop.html"
+                    } else {
+                        "out/view/sle3.html"
+                    },
+                )?,
+            })
+        }
         (verb, mech) => {
             return Err(CliError::usage(format!(
                 "'screwfmu {} {}' is not a command; {SEE_HELP}",
@@ -721,6 +771,7 @@ fn default_of(flag: &FlagSpec) -> String {
     let hoop = screwfmu::mechanisms::double_hoop::DoubleHoopParams::default();
     match (flag.name, flag.value) {
         ("--out", "FILE") => return "stdout".into(),
+        ("--out", "X.html") => return "out/view/sle3.html or out/view/hoop.html".into(),
         ("--out", _) => return "out/sle3, out/hoop or out/<FILE's stem>".into(),
         ("--angle", _) => return "the file's drive.angle".into(),
         _ => {}
