@@ -108,12 +108,24 @@ WRENCH = vec("base.force", 3) + vec("base.torque", 3)
 # the wrench at zero base acceleration, and the rigid mass properties (the effector wiring)
 BIAS = vec("base.biasForce", 3) + vec("base.biasTorque", 3)
 RIGID = ["mass"] + vec("com", 3) + vec("inertia", 6)
+# their means over the step just completed, end-stop impulses included (the mean wiring, issue 12)
+MEAN_BIAS = vec("base.meanBiasForce", 3) + vec("base.meanBiasTorque", 3)
+MEAN_RIGID = ["mass"] + vec("meanCom", 3) + vec("meanInertia", 6)
 BASE_IN = vec("base.omega", 3) + vec("base.alpha", 3) + vec("base.accel", 3)
 BUS_IN = vec("force", 3) + vec("torque", 3)
 LOAD_IN = ["load.mass"] + vec("load.com", 3) + vec("load.inertia", 6)
 BUS_MOTION = vec("omega", 3) + vec("alpha", 3) + vec("accel", 3)
 MASS_PROPS = RIGID + vec("momentum", 3) + vec("angularMomentum", 3)
-HOOP_OUT = WRENCH + BIAS + MASS_PROPS + ["angle", "speed", "torque", "aperture.diameter", "aperture.height"]
+HOOP_OUT = (
+    WRENCH
+    + BIAS
+    + MASS_PROPS
+    + MEAN_BIAS
+    + MEAN_RIGID[1:]
+    + vec("base.meanForce", 3)
+    + vec("base.meanTorque", 3)
+    + ["angle", "speed", "torque", "aperture.diameter", "aperture.height"]
+)
 BUS_OUT = (
     BUS_MOTION
     + vec("quaternion", 4)
@@ -131,17 +143,21 @@ BUS_OUT = (
 # FMUs step from the other's outputs at t, "gauss-seidel": the hoop first, the bus then with the
 # hoop's outputs at t + h; "interface-jacobian": wrench wiring, the loop solved by the master.
 SCHEMES = {
+    "mean-gauss-seidel": ("mean", "gauss-seidel"),
+    "mean-jacobi": ("mean", "jacobi"),
     "effector-jacobi": ("effector", "jacobi"),
     "effector-gauss-seidel": ("effector", "gauss-seidel"),
     "interface-jacobian": ("wrench", "interface-jacobian"),
     "gauss-seidel": ("wrench", "gauss-seidel"),
     "jacobi": ("wrench", "jacobi"),
 }
-DEFAULT_SCHEME = "effector-gauss-seidel"
+DEFAULT_SCHEME = "mean-gauss-seidel"
 
 
 def wiring_ports(wiring):
     """(hoop outputs, bus inputs) connected by a wiring, in matching order."""
+    if wiring == "mean":
+        return MEAN_BIAS + MEAN_RIGID, BUS_IN + LOAD_IN
     if wiring == "effector":
         return BIAS + RIGID, BUS_IN + LOAD_IN
     return WRENCH, BUS_IN
@@ -412,15 +428,15 @@ def attitude_angle(res):
     return 2 * np.arctan2(np.linalg.norm(q[:, 1:], axis=1), np.abs(q[:, 0]))
 
 
-def coupled_system(drive="spring", hoop_fmu=HOOP_FMU, bus_fmu=BUS_FMU, hoop_params=None, wiring="effector"):
+def coupled_system(drive="spring", hoop_fmu=HOOP_FMU, bus_fmu=BUS_FMU, hoop_params=None, wiring="mean"):
     """The same system for an SSP file / an fmucontainer: every coupling input connected, by the
-    `wiring` of a scheme ("effector" or "wrench"); the torque-driven hoop only (see cosim_files:
+    `wiring` of a scheme ("mean", "effector" or "wrench"); the torque-driven hoop only (see cosim_files:
     fmpy's SSP runner feeds 0.0 to every connected input at the first step, and a motion-driven
     hoop refuses angle_in = 0)."""
     if drive != "spring":
         raise ValueError("the SSP / container system is the torque-driven (spring) one")
-    if wiring not in ("effector", "wrench"):
-        raise ValueError(f"wiring must be effector or wrench, not {wiring!r}")
+    if wiring not in ("mean", "effector", "wrench"):
+        raise ValueError(f"wiring must be mean, effector or wrench, not {wiring!r}")
     params = {("hoop", "driveMode"): 1}
     for k, v in {**SPRING, **(hoop_params or {})}.items():
         params[("hoop", k)] = float(v)

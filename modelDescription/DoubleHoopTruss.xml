@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleHoopTruss" guid="{d0f7c78c-1b36-925f-23c0-a92166203596}" description="Overconstrained scissors double-hoop truss deployable antenna mechanism, motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="DoubleHoopTruss" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleHoopTruss" guid="{9cb8793f-188b-933e-9b44-6583a3d8a467}" description="Overconstrained scissors double-hoop truss deployable antenna mechanism, motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="DoubleHoopTruss" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -12622,4169 +12622,4253 @@
     <ScalarVariable name="angularMomentum[3]" valueReference="4184" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="aperture.diameter" valueReference="4185" description="Aperture diameter: diameter 2 R_out of the circle through the outer node centres (deployment measure)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.meanForce[1]" valueReference="4185" description="mean of base.force over the step just completed, end-stop impulses included (the momentum delivered to the base over the step divided by its length; base.force itself at initialization), base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanForce[2]" valueReference="4186" description="mean of base.force over the step just completed, end-stop impulses included (the momentum delivered to the base over the step divided by its length; base.force itself at initialization), base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanForce[3]" valueReference="4187" description="mean of base.force over the step just completed, end-stop impulses included (the momentum delivered to the base over the step divided by its length; base.force itself at initialization), base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanTorque[1]" valueReference="4188" description="mean of base.torque over the step just completed, end-stop impulses included (base.torque itself at initialization), base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanTorque[2]" valueReference="4189" description="mean of base.torque over the step just completed, end-stop impulses included (base.torque itself at initialization), base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanTorque[3]" valueReference="4190" description="mean of base.torque over the step just completed, end-stop impulses included (base.torque itself at initialization), base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasForce[1]" valueReference="4191" description="mean of base.biasForce over the step just completed, end-stop impulses included (base.biasForce itself at initialization): connect to a bus&apos;s force in the momentum-exact effector wiring, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasForce[2]" valueReference="4192" description="mean of base.biasForce over the step just completed, end-stop impulses included (base.biasForce itself at initialization): connect to a bus&apos;s force in the momentum-exact effector wiring, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasForce[3]" valueReference="4193" description="mean of base.biasForce over the step just completed, end-stop impulses included (base.biasForce itself at initialization): connect to a bus&apos;s force in the momentum-exact effector wiring, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasTorque[1]" valueReference="4194" description="mean of base.biasTorque over the step just completed, end-stop impulses included (base.biasTorque itself at initialization), base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasTorque[2]" valueReference="4195" description="mean of base.biasTorque over the step just completed, end-stop impulses included (base.biasTorque itself at initialization), base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasTorque[3]" valueReference="4196" description="mean of base.biasTorque over the step just completed, end-stop impulses included (base.biasTorque itself at initialization), base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanCom[1]" valueReference="4197" description="mean centre of mass over the step just completed (com itself at initialization), base frame B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="aperture.height" valueReference="4186" description="Height of the hoop: outer top node above outer bottom node, 2 L cos(theta/2) (deployment measure)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meanCom[2]" valueReference="4198" description="mean centre of mass over the step just completed (com itself at initialization), base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanCom[3]" valueReference="4199" description="mean centre of mass over the step just completed (com itself at initialization), base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[1]" valueReference="4200" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[2]" valueReference="4201" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[3]" valueReference="4202" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[4]" valueReference="4203" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[5]" valueReference="4204" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[6]" valueReference="4205" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="aperture.diameter" valueReference="4206" description="Aperture diameter: diameter 2 R_out of the circle through the outer node centres (deployment measure)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="aperture.height" valueReference="4207" description="Height of the hoop: outer top node above outer bottom node, 2 L cos(theta/2) (deployment measure)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
+      <Unknown index="34" dependencies="21"/>
+      <Unknown index="35" dependencies="21 22"/>
+      <Unknown index="36" dependencies="23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="37" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="38" dependencies="21 22"/>
+      <Unknown index="39" dependencies="21"/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
-      <Unknown index="121" dependencies=""/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
-      <Unknown index="143" dependencies=""/>
-      <Unknown index="144" dependencies=""/>
-      <Unknown index="145" dependencies=""/>
-      <Unknown index="146" dependencies=""/>
-      <Unknown index="147" dependencies=""/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="149" dependencies=""/>
-      <Unknown index="150" dependencies=""/>
-      <Unknown index="151" dependencies=""/>
-      <Unknown index="152" dependencies=""/>
-      <Unknown index="153" dependencies=""/>
-      <Unknown index="154" dependencies=""/>
-      <Unknown index="155" dependencies=""/>
-      <Unknown index="156" dependencies=""/>
-      <Unknown index="157" dependencies=""/>
-      <Unknown index="158" dependencies=""/>
-      <Unknown index="159" dependencies=""/>
-      <Unknown index="160" dependencies=""/>
-      <Unknown index="161" dependencies=""/>
-      <Unknown index="162" dependencies=""/>
-      <Unknown index="163" dependencies=""/>
-      <Unknown index="164" dependencies=""/>
-      <Unknown index="165" dependencies=""/>
-      <Unknown index="166" dependencies=""/>
-      <Unknown index="167" dependencies=""/>
-      <Unknown index="168" dependencies=""/>
-      <Unknown index="169" dependencies=""/>
-      <Unknown index="170" dependencies=""/>
-      <Unknown index="171" dependencies=""/>
-      <Unknown index="172" dependencies=""/>
-      <Unknown index="173" dependencies=""/>
-      <Unknown index="174" dependencies=""/>
-      <Unknown index="175" dependencies=""/>
-      <Unknown index="176" dependencies=""/>
-      <Unknown index="177" dependencies=""/>
-      <Unknown index="178" dependencies=""/>
-      <Unknown index="179" dependencies=""/>
-      <Unknown index="180" dependencies=""/>
-      <Unknown index="181" dependencies=""/>
-      <Unknown index="182" dependencies=""/>
-      <Unknown index="183" dependencies=""/>
-      <Unknown index="184" dependencies=""/>
-      <Unknown index="185" dependencies=""/>
-      <Unknown index="186" dependencies=""/>
-      <Unknown index="187" dependencies=""/>
-      <Unknown index="188" dependencies=""/>
-      <Unknown index="189" dependencies=""/>
-      <Unknown index="190" dependencies=""/>
-      <Unknown index="191" dependencies=""/>
-      <Unknown index="192" dependencies=""/>
-      <Unknown index="193" dependencies=""/>
-      <Unknown index="194" dependencies=""/>
-      <Unknown index="195" dependencies=""/>
-      <Unknown index="196" dependencies=""/>
-      <Unknown index="197" dependencies=""/>
-      <Unknown index="198" dependencies=""/>
-      <Unknown index="199" dependencies=""/>
-      <Unknown index="200" dependencies=""/>
-      <Unknown index="201" dependencies=""/>
-      <Unknown index="202" dependencies=""/>
-      <Unknown index="203" dependencies=""/>
-      <Unknown index="204" dependencies=""/>
-      <Unknown index="205" dependencies=""/>
-      <Unknown index="206" dependencies=""/>
-      <Unknown index="207" dependencies=""/>
-      <Unknown index="208" dependencies=""/>
-      <Unknown index="209" dependencies=""/>
-      <Unknown index="210" dependencies=""/>
-      <Unknown index="211" dependencies=""/>
-      <Unknown index="212" dependencies=""/>
-      <Unknown index="213" dependencies=""/>
-      <Unknown index="214" dependencies=""/>
-      <Unknown index="215" dependencies=""/>
-      <Unknown index="216" dependencies=""/>
-      <Unknown index="217" dependencies=""/>
-      <Unknown index="218" dependencies=""/>
-      <Unknown index="219" dependencies=""/>
-      <Unknown index="220" dependencies=""/>
-      <Unknown index="221" dependencies=""/>
-      <Unknown index="222" dependencies=""/>
-      <Unknown index="223" dependencies=""/>
-      <Unknown index="224" dependencies=""/>
-      <Unknown index="225" dependencies=""/>
-      <Unknown index="226" dependencies=""/>
-      <Unknown index="227" dependencies=""/>
-      <Unknown index="228" dependencies=""/>
-      <Unknown index="229" dependencies=""/>
-      <Unknown index="230" dependencies=""/>
-      <Unknown index="231" dependencies=""/>
-      <Unknown index="232" dependencies=""/>
-      <Unknown index="233" dependencies=""/>
-      <Unknown index="234" dependencies=""/>
-      <Unknown index="235" dependencies=""/>
-      <Unknown index="236" dependencies=""/>
-      <Unknown index="237" dependencies=""/>
-      <Unknown index="238" dependencies=""/>
-      <Unknown index="239" dependencies=""/>
-      <Unknown index="240" dependencies=""/>
-      <Unknown index="241" dependencies=""/>
-      <Unknown index="242" dependencies=""/>
-      <Unknown index="243" dependencies=""/>
-      <Unknown index="244" dependencies=""/>
-      <Unknown index="245" dependencies=""/>
-      <Unknown index="246" dependencies=""/>
-      <Unknown index="247" dependencies=""/>
-      <Unknown index="248" dependencies=""/>
-      <Unknown index="249" dependencies=""/>
-      <Unknown index="250" dependencies=""/>
-      <Unknown index="251" dependencies=""/>
-      <Unknown index="252" dependencies=""/>
-      <Unknown index="253" dependencies=""/>
-      <Unknown index="254" dependencies=""/>
-      <Unknown index="255" dependencies=""/>
-      <Unknown index="256" dependencies=""/>
-      <Unknown index="257" dependencies=""/>
-      <Unknown index="258" dependencies=""/>
-      <Unknown index="259" dependencies=""/>
-      <Unknown index="260" dependencies=""/>
-      <Unknown index="261" dependencies=""/>
-      <Unknown index="262" dependencies=""/>
-      <Unknown index="263" dependencies=""/>
-      <Unknown index="264" dependencies=""/>
-      <Unknown index="265" dependencies=""/>
-      <Unknown index="266" dependencies=""/>
-      <Unknown index="267" dependencies=""/>
-      <Unknown index="268" dependencies=""/>
-      <Unknown index="269" dependencies=""/>
-      <Unknown index="270" dependencies=""/>
-      <Unknown index="271" dependencies=""/>
-      <Unknown index="272" dependencies=""/>
-      <Unknown index="273" dependencies=""/>
-      <Unknown index="274" dependencies=""/>
-      <Unknown index="275" dependencies=""/>
-      <Unknown index="276" dependencies=""/>
-      <Unknown index="277" dependencies=""/>
-      <Unknown index="278" dependencies=""/>
-      <Unknown index="279" dependencies=""/>
-      <Unknown index="280" dependencies=""/>
-      <Unknown index="281" dependencies=""/>
-      <Unknown index="282" dependencies=""/>
-      <Unknown index="283" dependencies=""/>
-      <Unknown index="284" dependencies=""/>
-      <Unknown index="285" dependencies=""/>
-      <Unknown index="286" dependencies=""/>
-      <Unknown index="287" dependencies=""/>
-      <Unknown index="288" dependencies=""/>
-      <Unknown index="289" dependencies=""/>
-      <Unknown index="290" dependencies=""/>
-      <Unknown index="291" dependencies=""/>
-      <Unknown index="292" dependencies=""/>
-      <Unknown index="293" dependencies=""/>
-      <Unknown index="294" dependencies=""/>
-      <Unknown index="295" dependencies=""/>
-      <Unknown index="296" dependencies=""/>
-      <Unknown index="297" dependencies=""/>
-      <Unknown index="298" dependencies=""/>
-      <Unknown index="299" dependencies=""/>
-      <Unknown index="300" dependencies=""/>
-      <Unknown index="301" dependencies=""/>
-      <Unknown index="302" dependencies=""/>
-      <Unknown index="303" dependencies=""/>
-      <Unknown index="304" dependencies=""/>
-      <Unknown index="305" dependencies=""/>
-      <Unknown index="306" dependencies=""/>
-      <Unknown index="307" dependencies=""/>
-      <Unknown index="308" dependencies=""/>
-      <Unknown index="309" dependencies=""/>
-      <Unknown index="310" dependencies=""/>
-      <Unknown index="311" dependencies=""/>
-      <Unknown index="312" dependencies=""/>
-      <Unknown index="313" dependencies=""/>
-      <Unknown index="314" dependencies=""/>
-      <Unknown index="315" dependencies=""/>
-      <Unknown index="316" dependencies=""/>
-      <Unknown index="317" dependencies=""/>
-      <Unknown index="318" dependencies=""/>
-      <Unknown index="319" dependencies=""/>
-      <Unknown index="320" dependencies=""/>
-      <Unknown index="321" dependencies=""/>
-      <Unknown index="322" dependencies=""/>
-      <Unknown index="323" dependencies=""/>
-      <Unknown index="324" dependencies=""/>
-      <Unknown index="325" dependencies=""/>
-      <Unknown index="326" dependencies=""/>
-      <Unknown index="327" dependencies=""/>
-      <Unknown index="328" dependencies=""/>
-      <Unknown index="329" dependencies=""/>
-      <Unknown index="330" dependencies=""/>
-      <Unknown index="331" dependencies=""/>
-      <Unknown index="332" dependencies=""/>
-      <Unknown index="333" dependencies=""/>
-      <Unknown index="334" dependencies=""/>
-      <Unknown index="335" dependencies=""/>
-      <Unknown index="336" dependencies=""/>
-      <Unknown index="337" dependencies=""/>
-      <Unknown index="338" dependencies=""/>
-      <Unknown index="339" dependencies=""/>
-      <Unknown index="340" dependencies=""/>
-      <Unknown index="341" dependencies=""/>
-      <Unknown index="342" dependencies=""/>
-      <Unknown index="343" dependencies=""/>
-      <Unknown index="344" dependencies=""/>
-      <Unknown index="345" dependencies=""/>
-      <Unknown index="346" dependencies=""/>
-      <Unknown index="347" dependencies=""/>
-      <Unknown index="348" dependencies=""/>
-      <Unknown index="349" dependencies=""/>
-      <Unknown index="350" dependencies=""/>
-      <Unknown index="351" dependencies=""/>
-      <Unknown index="352" dependencies=""/>
-      <Unknown index="353" dependencies=""/>
-      <Unknown index="354" dependencies=""/>
-      <Unknown index="355" dependencies=""/>
-      <Unknown index="356" dependencies=""/>
-      <Unknown index="357" dependencies=""/>
-      <Unknown index="358" dependencies=""/>
-      <Unknown index="359" dependencies=""/>
-      <Unknown index="360" dependencies=""/>
-      <Unknown index="361" dependencies=""/>
-      <Unknown index="362" dependencies=""/>
-      <Unknown index="363" dependencies=""/>
-      <Unknown index="364" dependencies=""/>
-      <Unknown index="365" dependencies=""/>
-      <Unknown index="366" dependencies=""/>
-      <Unknown index="367" dependencies=""/>
-      <Unknown index="368" dependencies=""/>
-      <Unknown index="369" dependencies=""/>
-      <Unknown index="370" dependencies=""/>
-      <Unknown index="371" dependencies=""/>
-      <Unknown index="372" dependencies=""/>
-      <Unknown index="373" dependencies=""/>
-      <Unknown index="374" dependencies=""/>
-      <Unknown index="375" dependencies=""/>
-      <Unknown index="376" dependencies=""/>
-      <Unknown index="377" dependencies=""/>
-      <Unknown index="378" dependencies=""/>
-      <Unknown index="379" dependencies=""/>
-      <Unknown index="380" dependencies=""/>
-      <Unknown index="381" dependencies=""/>
-      <Unknown index="382" dependencies=""/>
-      <Unknown index="383" dependencies=""/>
-      <Unknown index="384" dependencies=""/>
-      <Unknown index="385" dependencies=""/>
-      <Unknown index="386" dependencies=""/>
-      <Unknown index="387" dependencies=""/>
-      <Unknown index="388" dependencies=""/>
-      <Unknown index="389" dependencies=""/>
-      <Unknown index="390" dependencies=""/>
-      <Unknown index="391" dependencies=""/>
-      <Unknown index="392" dependencies=""/>
-      <Unknown index="393" dependencies=""/>
-      <Unknown index="394" dependencies=""/>
-      <Unknown index="395" dependencies=""/>
-      <Unknown index="396" dependencies=""/>
-      <Unknown index="397" dependencies=""/>
-      <Unknown index="398" dependencies=""/>
-      <Unknown index="399" dependencies=""/>
-      <Unknown index="400" dependencies=""/>
-      <Unknown index="401" dependencies=""/>
-      <Unknown index="402" dependencies=""/>
-      <Unknown index="403" dependencies=""/>
-      <Unknown index="404" dependencies=""/>
-      <Unknown index="405" dependencies=""/>
-      <Unknown index="406" dependencies=""/>
-      <Unknown index="407" dependencies=""/>
-      <Unknown index="408" dependencies=""/>
-      <Unknown index="409" dependencies=""/>
-      <Unknown index="410" dependencies=""/>
-      <Unknown index="411" dependencies=""/>
-      <Unknown index="412" dependencies=""/>
-      <Unknown index="413" dependencies=""/>
-      <Unknown index="414" dependencies=""/>
-      <Unknown index="415" dependencies=""/>
-      <Unknown index="416" dependencies=""/>
-      <Unknown index="417" dependencies=""/>
-      <Unknown index="418" dependencies=""/>
-      <Unknown index="419" dependencies=""/>
-      <Unknown index="420" dependencies=""/>
-      <Unknown index="421" dependencies=""/>
-      <Unknown index="422" dependencies=""/>
-      <Unknown index="423" dependencies=""/>
-      <Unknown index="424" dependencies=""/>
-      <Unknown index="425" dependencies=""/>
-      <Unknown index="426" dependencies=""/>
-      <Unknown index="427" dependencies=""/>
-      <Unknown index="428" dependencies=""/>
-      <Unknown index="429" dependencies=""/>
-      <Unknown index="430" dependencies=""/>
-      <Unknown index="431" dependencies=""/>
-      <Unknown index="432" dependencies=""/>
-      <Unknown index="433" dependencies=""/>
-      <Unknown index="434" dependencies=""/>
-      <Unknown index="435" dependencies=""/>
-      <Unknown index="436" dependencies=""/>
-      <Unknown index="437" dependencies=""/>
-      <Unknown index="438" dependencies=""/>
-      <Unknown index="439" dependencies=""/>
-      <Unknown index="440" dependencies=""/>
-      <Unknown index="441" dependencies=""/>
-      <Unknown index="442" dependencies=""/>
-      <Unknown index="443" dependencies=""/>
-      <Unknown index="444" dependencies=""/>
-      <Unknown index="445" dependencies=""/>
-      <Unknown index="446" dependencies=""/>
-      <Unknown index="447" dependencies=""/>
-      <Unknown index="448" dependencies=""/>
-      <Unknown index="449" dependencies=""/>
-      <Unknown index="450" dependencies=""/>
-      <Unknown index="451" dependencies=""/>
-      <Unknown index="452" dependencies=""/>
-      <Unknown index="453" dependencies=""/>
-      <Unknown index="454" dependencies=""/>
-      <Unknown index="455" dependencies=""/>
-      <Unknown index="456" dependencies=""/>
-      <Unknown index="457" dependencies=""/>
-      <Unknown index="458" dependencies=""/>
-      <Unknown index="459" dependencies=""/>
-      <Unknown index="460" dependencies=""/>
-      <Unknown index="461" dependencies=""/>
-      <Unknown index="462" dependencies=""/>
-      <Unknown index="463" dependencies=""/>
-      <Unknown index="464" dependencies=""/>
-      <Unknown index="465" dependencies=""/>
-      <Unknown index="466" dependencies=""/>
-      <Unknown index="467" dependencies=""/>
-      <Unknown index="468" dependencies=""/>
-      <Unknown index="469" dependencies=""/>
-      <Unknown index="470" dependencies=""/>
-      <Unknown index="471" dependencies=""/>
-      <Unknown index="472" dependencies=""/>
-      <Unknown index="473" dependencies=""/>
-      <Unknown index="474" dependencies=""/>
-      <Unknown index="475" dependencies=""/>
-      <Unknown index="476" dependencies=""/>
-      <Unknown index="477" dependencies=""/>
-      <Unknown index="478" dependencies=""/>
-      <Unknown index="479" dependencies=""/>
-      <Unknown index="480" dependencies=""/>
-      <Unknown index="481" dependencies=""/>
-      <Unknown index="482" dependencies=""/>
-      <Unknown index="483" dependencies=""/>
-      <Unknown index="484" dependencies=""/>
-      <Unknown index="485" dependencies=""/>
-      <Unknown index="486" dependencies=""/>
-      <Unknown index="487" dependencies=""/>
-      <Unknown index="488" dependencies=""/>
-      <Unknown index="489" dependencies=""/>
-      <Unknown index="490" dependencies=""/>
-      <Unknown index="491" dependencies=""/>
-      <Unknown index="492" dependencies=""/>
-      <Unknown index="493" dependencies=""/>
-      <Unknown index="494" dependencies=""/>
-      <Unknown index="495" dependencies=""/>
-      <Unknown index="496" dependencies=""/>
-      <Unknown index="497" dependencies=""/>
-      <Unknown index="498" dependencies=""/>
-      <Unknown index="499" dependencies=""/>
-      <Unknown index="500" dependencies=""/>
-      <Unknown index="501" dependencies=""/>
-      <Unknown index="502" dependencies=""/>
-      <Unknown index="503" dependencies=""/>
-      <Unknown index="504" dependencies=""/>
-      <Unknown index="505" dependencies=""/>
-      <Unknown index="506" dependencies=""/>
-      <Unknown index="507" dependencies=""/>
-      <Unknown index="508" dependencies=""/>
-      <Unknown index="509" dependencies=""/>
-      <Unknown index="510" dependencies=""/>
-      <Unknown index="511" dependencies=""/>
-      <Unknown index="512" dependencies=""/>
-      <Unknown index="513" dependencies=""/>
-      <Unknown index="514" dependencies=""/>
-      <Unknown index="515" dependencies=""/>
-      <Unknown index="516" dependencies=""/>
-      <Unknown index="517" dependencies=""/>
-      <Unknown index="518" dependencies=""/>
-      <Unknown index="519" dependencies=""/>
-      <Unknown index="520" dependencies=""/>
-      <Unknown index="521" dependencies=""/>
-      <Unknown index="522" dependencies=""/>
-      <Unknown index="523" dependencies=""/>
-      <Unknown index="524" dependencies=""/>
-      <Unknown index="525" dependencies=""/>
-      <Unknown index="526" dependencies=""/>
-      <Unknown index="527" dependencies=""/>
-      <Unknown index="528" dependencies=""/>
-      <Unknown index="529" dependencies=""/>
-      <Unknown index="530" dependencies=""/>
-      <Unknown index="531" dependencies=""/>
-      <Unknown index="532" dependencies=""/>
-      <Unknown index="533" dependencies=""/>
-      <Unknown index="534" dependencies=""/>
-      <Unknown index="535" dependencies=""/>
-      <Unknown index="536" dependencies=""/>
-      <Unknown index="537" dependencies=""/>
-      <Unknown index="538" dependencies=""/>
-      <Unknown index="539" dependencies=""/>
-      <Unknown index="540" dependencies=""/>
-      <Unknown index="541" dependencies=""/>
-      <Unknown index="542" dependencies=""/>
-      <Unknown index="543" dependencies=""/>
-      <Unknown index="544" dependencies=""/>
-      <Unknown index="545" dependencies=""/>
-      <Unknown index="546" dependencies=""/>
-      <Unknown index="547" dependencies=""/>
-      <Unknown index="548" dependencies=""/>
-      <Unknown index="549" dependencies=""/>
-      <Unknown index="550" dependencies=""/>
-      <Unknown index="551" dependencies=""/>
-      <Unknown index="552" dependencies=""/>
-      <Unknown index="553" dependencies=""/>
-      <Unknown index="554" dependencies=""/>
-      <Unknown index="555" dependencies=""/>
-      <Unknown index="556" dependencies=""/>
-      <Unknown index="557" dependencies=""/>
-      <Unknown index="558" dependencies=""/>
-      <Unknown index="559" dependencies=""/>
-      <Unknown index="560" dependencies=""/>
-      <Unknown index="561" dependencies=""/>
-      <Unknown index="562" dependencies=""/>
-      <Unknown index="563" dependencies=""/>
-      <Unknown index="564" dependencies=""/>
-      <Unknown index="565" dependencies=""/>
-      <Unknown index="566" dependencies=""/>
-      <Unknown index="567" dependencies=""/>
-      <Unknown index="568" dependencies=""/>
-      <Unknown index="569" dependencies=""/>
-      <Unknown index="570" dependencies=""/>
-      <Unknown index="571" dependencies=""/>
-      <Unknown index="572" dependencies=""/>
-      <Unknown index="573" dependencies=""/>
-      <Unknown index="574" dependencies=""/>
-      <Unknown index="575" dependencies=""/>
-      <Unknown index="576" dependencies=""/>
-      <Unknown index="577" dependencies=""/>
-      <Unknown index="578" dependencies=""/>
-      <Unknown index="579" dependencies=""/>
-      <Unknown index="580" dependencies=""/>
-      <Unknown index="581" dependencies=""/>
-      <Unknown index="582" dependencies=""/>
-      <Unknown index="583" dependencies=""/>
-      <Unknown index="584" dependencies=""/>
-      <Unknown index="585" dependencies=""/>
-      <Unknown index="586" dependencies=""/>
-      <Unknown index="587" dependencies=""/>
-      <Unknown index="588" dependencies=""/>
-      <Unknown index="589" dependencies=""/>
-      <Unknown index="590" dependencies=""/>
-      <Unknown index="591" dependencies=""/>
-      <Unknown index="592" dependencies=""/>
-      <Unknown index="593" dependencies=""/>
-      <Unknown index="594" dependencies=""/>
-      <Unknown index="595" dependencies=""/>
-      <Unknown index="596" dependencies=""/>
-      <Unknown index="597" dependencies=""/>
-      <Unknown index="598" dependencies=""/>
-      <Unknown index="599" dependencies=""/>
-      <Unknown index="600" dependencies=""/>
-      <Unknown index="601" dependencies=""/>
-      <Unknown index="602" dependencies=""/>
-      <Unknown index="603" dependencies=""/>
-      <Unknown index="604" dependencies=""/>
-      <Unknown index="605" dependencies=""/>
-      <Unknown index="606" dependencies=""/>
-      <Unknown index="607" dependencies=""/>
-      <Unknown index="608" dependencies=""/>
-      <Unknown index="609" dependencies=""/>
-      <Unknown index="610" dependencies=""/>
-      <Unknown index="611" dependencies=""/>
-      <Unknown index="612" dependencies=""/>
-      <Unknown index="613" dependencies=""/>
-      <Unknown index="614" dependencies=""/>
-      <Unknown index="615" dependencies=""/>
-      <Unknown index="616" dependencies=""/>
-      <Unknown index="617" dependencies=""/>
-      <Unknown index="618" dependencies=""/>
-      <Unknown index="619" dependencies=""/>
-      <Unknown index="620" dependencies=""/>
-      <Unknown index="621" dependencies=""/>
-      <Unknown index="622" dependencies=""/>
-      <Unknown index="623" dependencies=""/>
-      <Unknown index="624" dependencies=""/>
-      <Unknown index="625" dependencies=""/>
-      <Unknown index="626" dependencies=""/>
-      <Unknown index="627" dependencies=""/>
-      <Unknown index="628" dependencies=""/>
-      <Unknown index="629" dependencies=""/>
-      <Unknown index="630" dependencies=""/>
-      <Unknown index="631" dependencies=""/>
-      <Unknown index="632" dependencies=""/>
-      <Unknown index="633" dependencies=""/>
-      <Unknown index="634" dependencies=""/>
-      <Unknown index="635" dependencies=""/>
-      <Unknown index="636" dependencies=""/>
-      <Unknown index="637" dependencies=""/>
-      <Unknown index="638" dependencies=""/>
-      <Unknown index="639" dependencies=""/>
-      <Unknown index="640" dependencies=""/>
-      <Unknown index="641" dependencies=""/>
-      <Unknown index="642" dependencies=""/>
-      <Unknown index="643" dependencies=""/>
-      <Unknown index="644" dependencies=""/>
-      <Unknown index="645" dependencies=""/>
-      <Unknown index="646" dependencies=""/>
-      <Unknown index="647" dependencies=""/>
-      <Unknown index="648" dependencies=""/>
-      <Unknown index="649" dependencies=""/>
-      <Unknown index="650" dependencies=""/>
-      <Unknown index="651" dependencies=""/>
-      <Unknown index="652" dependencies=""/>
-      <Unknown index="653" dependencies=""/>
-      <Unknown index="654" dependencies=""/>
-      <Unknown index="655" dependencies=""/>
-      <Unknown index="656" dependencies=""/>
-      <Unknown index="657" dependencies=""/>
-      <Unknown index="658" dependencies=""/>
-      <Unknown index="659" dependencies=""/>
-      <Unknown index="660" dependencies=""/>
-      <Unknown index="661" dependencies=""/>
-      <Unknown index="662" dependencies=""/>
-      <Unknown index="663" dependencies=""/>
-      <Unknown index="664" dependencies=""/>
-      <Unknown index="665" dependencies=""/>
-      <Unknown index="666" dependencies=""/>
-      <Unknown index="667" dependencies=""/>
-      <Unknown index="668" dependencies=""/>
-      <Unknown index="669" dependencies=""/>
-      <Unknown index="670" dependencies=""/>
-      <Unknown index="671" dependencies=""/>
-      <Unknown index="672" dependencies=""/>
-      <Unknown index="673" dependencies=""/>
-      <Unknown index="674" dependencies=""/>
-      <Unknown index="675" dependencies=""/>
-      <Unknown index="676" dependencies=""/>
-      <Unknown index="677" dependencies=""/>
-      <Unknown index="678" dependencies=""/>
-      <Unknown index="679" dependencies=""/>
-      <Unknown index="680" dependencies=""/>
-      <Unknown index="681" dependencies=""/>
-      <Unknown index="682" dependencies=""/>
-      <Unknown index="683" dependencies=""/>
-      <Unknown index="684" dependencies=""/>
-      <Unknown index="685" dependencies=""/>
-      <Unknown index="686" dependencies=""/>
-      <Unknown index="687" dependencies=""/>
-      <Unknown index="688" dependencies=""/>
-      <Unknown index="689" dependencies=""/>
-      <Unknown index="690" dependencies=""/>
-      <Unknown index="691" dependencies=""/>
-      <Unknown index="692" dependencies=""/>
-      <Unknown index="693" dependencies=""/>
-      <Unknown index="694" dependencies=""/>
-      <Unknown index="695" dependencies=""/>
-      <Unknown index="696" dependencies=""/>
-      <Unknown index="697" dependencies=""/>
-      <Unknown index="698" dependencies=""/>
-      <Unknown index="699" dependencies=""/>
-      <Unknown index="700" dependencies=""/>
-      <Unknown index="701" dependencies=""/>
-      <Unknown index="702" dependencies=""/>
-      <Unknown index="703" dependencies=""/>
-      <Unknown index="704" dependencies=""/>
-      <Unknown index="705" dependencies=""/>
-      <Unknown index="706" dependencies=""/>
-      <Unknown index="707" dependencies=""/>
-      <Unknown index="708" dependencies=""/>
-      <Unknown index="709" dependencies=""/>
-      <Unknown index="710" dependencies=""/>
-      <Unknown index="711" dependencies=""/>
-      <Unknown index="712" dependencies=""/>
-      <Unknown index="713" dependencies=""/>
-      <Unknown index="714" dependencies=""/>
-      <Unknown index="715" dependencies=""/>
-      <Unknown index="716" dependencies=""/>
-      <Unknown index="717" dependencies=""/>
-      <Unknown index="718" dependencies=""/>
-      <Unknown index="719" dependencies=""/>
-      <Unknown index="720" dependencies=""/>
-      <Unknown index="721" dependencies=""/>
-      <Unknown index="722" dependencies=""/>
-      <Unknown index="723" dependencies=""/>
-      <Unknown index="724" dependencies=""/>
-      <Unknown index="725" dependencies=""/>
-      <Unknown index="726" dependencies=""/>
-      <Unknown index="727" dependencies=""/>
-      <Unknown index="728" dependencies=""/>
-      <Unknown index="729" dependencies=""/>
-      <Unknown index="730" dependencies=""/>
-      <Unknown index="731" dependencies=""/>
-      <Unknown index="732" dependencies=""/>
-      <Unknown index="733" dependencies=""/>
-      <Unknown index="734" dependencies=""/>
-      <Unknown index="735" dependencies=""/>
-      <Unknown index="736" dependencies=""/>
-      <Unknown index="737" dependencies=""/>
-      <Unknown index="738" dependencies=""/>
-      <Unknown index="739" dependencies=""/>
-      <Unknown index="740" dependencies=""/>
-      <Unknown index="741" dependencies=""/>
-      <Unknown index="742" dependencies=""/>
-      <Unknown index="743" dependencies=""/>
-      <Unknown index="744" dependencies=""/>
-      <Unknown index="745" dependencies=""/>
-      <Unknown index="746" dependencies=""/>
-      <Unknown index="747" dependencies=""/>
-      <Unknown index="748" dependencies=""/>
-      <Unknown index="749" dependencies=""/>
-      <Unknown index="750" dependencies=""/>
-      <Unknown index="751" dependencies=""/>
-      <Unknown index="752" dependencies=""/>
-      <Unknown index="753" dependencies=""/>
-      <Unknown index="754" dependencies=""/>
-      <Unknown index="755" dependencies=""/>
-      <Unknown index="756" dependencies=""/>
-      <Unknown index="757" dependencies=""/>
-      <Unknown index="758" dependencies=""/>
-      <Unknown index="759" dependencies=""/>
-      <Unknown index="760" dependencies=""/>
-      <Unknown index="761" dependencies=""/>
-      <Unknown index="762" dependencies=""/>
-      <Unknown index="763" dependencies=""/>
-      <Unknown index="764" dependencies=""/>
-      <Unknown index="765" dependencies=""/>
-      <Unknown index="766" dependencies=""/>
-      <Unknown index="767" dependencies=""/>
-      <Unknown index="768" dependencies=""/>
-      <Unknown index="769" dependencies=""/>
-      <Unknown index="770" dependencies=""/>
-      <Unknown index="771" dependencies=""/>
-      <Unknown index="772" dependencies=""/>
-      <Unknown index="773" dependencies=""/>
-      <Unknown index="774" dependencies=""/>
-      <Unknown index="775" dependencies=""/>
-      <Unknown index="776" dependencies=""/>
-      <Unknown index="777" dependencies=""/>
-      <Unknown index="778" dependencies=""/>
-      <Unknown index="779" dependencies=""/>
-      <Unknown index="780" dependencies=""/>
-      <Unknown index="781" dependencies=""/>
-      <Unknown index="782" dependencies=""/>
-      <Unknown index="783" dependencies=""/>
-      <Unknown index="784" dependencies=""/>
-      <Unknown index="785" dependencies=""/>
-      <Unknown index="786" dependencies=""/>
-      <Unknown index="787" dependencies=""/>
-      <Unknown index="788" dependencies=""/>
-      <Unknown index="789" dependencies=""/>
-      <Unknown index="790" dependencies=""/>
-      <Unknown index="791" dependencies=""/>
-      <Unknown index="792" dependencies=""/>
-      <Unknown index="793" dependencies=""/>
-      <Unknown index="794" dependencies=""/>
-      <Unknown index="795" dependencies=""/>
-      <Unknown index="796" dependencies=""/>
-      <Unknown index="797" dependencies=""/>
-      <Unknown index="798" dependencies=""/>
-      <Unknown index="799" dependencies=""/>
-      <Unknown index="800" dependencies=""/>
-      <Unknown index="801" dependencies=""/>
-      <Unknown index="802" dependencies=""/>
-      <Unknown index="803" dependencies=""/>
-      <Unknown index="804" dependencies=""/>
-      <Unknown index="805" dependencies=""/>
-      <Unknown index="806" dependencies=""/>
-      <Unknown index="807" dependencies=""/>
-      <Unknown index="808" dependencies=""/>
-      <Unknown index="809" dependencies=""/>
-      <Unknown index="810" dependencies=""/>
-      <Unknown index="811" dependencies=""/>
-      <Unknown index="812" dependencies=""/>
-      <Unknown index="813" dependencies=""/>
-      <Unknown index="814" dependencies=""/>
-      <Unknown index="815" dependencies=""/>
-      <Unknown index="816" dependencies=""/>
-      <Unknown index="817" dependencies=""/>
-      <Unknown index="818" dependencies=""/>
-      <Unknown index="819" dependencies=""/>
-      <Unknown index="820" dependencies=""/>
-      <Unknown index="821" dependencies=""/>
-      <Unknown index="822" dependencies=""/>
-      <Unknown index="823" dependencies=""/>
-      <Unknown index="824" dependencies=""/>
-      <Unknown index="825" dependencies=""/>
-      <Unknown index="826" dependencies=""/>
-      <Unknown index="827" dependencies=""/>
-      <Unknown index="828" dependencies=""/>
-      <Unknown index="829" dependencies=""/>
-      <Unknown index="830" dependencies=""/>
-      <Unknown index="831" dependencies=""/>
-      <Unknown index="832" dependencies=""/>
-      <Unknown index="833" dependencies=""/>
-      <Unknown index="834" dependencies=""/>
-      <Unknown index="835" dependencies=""/>
-      <Unknown index="836" dependencies=""/>
-      <Unknown index="837" dependencies=""/>
-      <Unknown index="838" dependencies=""/>
-      <Unknown index="839" dependencies=""/>
-      <Unknown index="840" dependencies=""/>
-      <Unknown index="841" dependencies=""/>
-      <Unknown index="842" dependencies=""/>
-      <Unknown index="843" dependencies=""/>
-      <Unknown index="844" dependencies=""/>
-      <Unknown index="845" dependencies=""/>
-      <Unknown index="846" dependencies=""/>
-      <Unknown index="847" dependencies=""/>
-      <Unknown index="848" dependencies=""/>
-      <Unknown index="849" dependencies=""/>
-      <Unknown index="850" dependencies=""/>
-      <Unknown index="851" dependencies=""/>
-      <Unknown index="852" dependencies=""/>
-      <Unknown index="853" dependencies=""/>
-      <Unknown index="854" dependencies=""/>
-      <Unknown index="855" dependencies=""/>
-      <Unknown index="856" dependencies=""/>
-      <Unknown index="857" dependencies=""/>
-      <Unknown index="858" dependencies=""/>
-      <Unknown index="859" dependencies=""/>
-      <Unknown index="860" dependencies=""/>
-      <Unknown index="861" dependencies=""/>
-      <Unknown index="862" dependencies=""/>
-      <Unknown index="863" dependencies=""/>
-      <Unknown index="864" dependencies=""/>
-      <Unknown index="865" dependencies=""/>
-      <Unknown index="866" dependencies=""/>
-      <Unknown index="867" dependencies=""/>
-      <Unknown index="868" dependencies=""/>
-      <Unknown index="869" dependencies=""/>
-      <Unknown index="870" dependencies=""/>
-      <Unknown index="871" dependencies=""/>
-      <Unknown index="872" dependencies=""/>
-      <Unknown index="873" dependencies=""/>
-      <Unknown index="874" dependencies=""/>
-      <Unknown index="875" dependencies=""/>
-      <Unknown index="876" dependencies=""/>
-      <Unknown index="877" dependencies=""/>
-      <Unknown index="878" dependencies=""/>
-      <Unknown index="879" dependencies=""/>
-      <Unknown index="880" dependencies=""/>
-      <Unknown index="881" dependencies=""/>
-      <Unknown index="882" dependencies=""/>
-      <Unknown index="883" dependencies=""/>
-      <Unknown index="884" dependencies=""/>
-      <Unknown index="885" dependencies=""/>
-      <Unknown index="886" dependencies=""/>
-      <Unknown index="887" dependencies=""/>
-      <Unknown index="888" dependencies=""/>
-      <Unknown index="889" dependencies=""/>
-      <Unknown index="890" dependencies=""/>
-      <Unknown index="891" dependencies=""/>
-      <Unknown index="892" dependencies=""/>
-      <Unknown index="893" dependencies=""/>
-      <Unknown index="894" dependencies=""/>
-      <Unknown index="895" dependencies=""/>
-      <Unknown index="896" dependencies=""/>
-      <Unknown index="897" dependencies=""/>
-      <Unknown index="898" dependencies=""/>
-      <Unknown index="899" dependencies=""/>
-      <Unknown index="900" dependencies=""/>
-      <Unknown index="901" dependencies=""/>
-      <Unknown index="902" dependencies=""/>
-      <Unknown index="903" dependencies=""/>
-      <Unknown index="904" dependencies=""/>
-      <Unknown index="905" dependencies=""/>
-      <Unknown index="906" dependencies=""/>
-      <Unknown index="907" dependencies=""/>
-      <Unknown index="908" dependencies=""/>
-      <Unknown index="909" dependencies=""/>
-      <Unknown index="910" dependencies=""/>
-      <Unknown index="911" dependencies=""/>
-      <Unknown index="912" dependencies=""/>
-      <Unknown index="913" dependencies=""/>
-      <Unknown index="914" dependencies=""/>
-      <Unknown index="915" dependencies=""/>
-      <Unknown index="916" dependencies=""/>
-      <Unknown index="917" dependencies=""/>
-      <Unknown index="918" dependencies=""/>
-      <Unknown index="919" dependencies=""/>
-      <Unknown index="920" dependencies=""/>
-      <Unknown index="921" dependencies=""/>
-      <Unknown index="922" dependencies=""/>
-      <Unknown index="923" dependencies=""/>
-      <Unknown index="924" dependencies=""/>
-      <Unknown index="925" dependencies=""/>
-      <Unknown index="926" dependencies=""/>
-      <Unknown index="927" dependencies=""/>
-      <Unknown index="928" dependencies=""/>
-      <Unknown index="929" dependencies=""/>
-      <Unknown index="930" dependencies=""/>
-      <Unknown index="931" dependencies=""/>
-      <Unknown index="932" dependencies=""/>
-      <Unknown index="933" dependencies=""/>
-      <Unknown index="934" dependencies=""/>
-      <Unknown index="935" dependencies=""/>
-      <Unknown index="936" dependencies=""/>
-      <Unknown index="937" dependencies=""/>
-      <Unknown index="938" dependencies=""/>
-      <Unknown index="939" dependencies=""/>
-      <Unknown index="940" dependencies=""/>
-      <Unknown index="941" dependencies=""/>
-      <Unknown index="942" dependencies=""/>
-      <Unknown index="943" dependencies=""/>
-      <Unknown index="944" dependencies=""/>
-      <Unknown index="945" dependencies=""/>
-      <Unknown index="946" dependencies=""/>
-      <Unknown index="947" dependencies=""/>
-      <Unknown index="948" dependencies=""/>
-      <Unknown index="949" dependencies=""/>
-      <Unknown index="950" dependencies=""/>
-      <Unknown index="951" dependencies=""/>
-      <Unknown index="952" dependencies=""/>
-      <Unknown index="953" dependencies=""/>
-      <Unknown index="954" dependencies=""/>
-      <Unknown index="955" dependencies=""/>
-      <Unknown index="956" dependencies=""/>
-      <Unknown index="957" dependencies=""/>
-      <Unknown index="958" dependencies=""/>
-      <Unknown index="959" dependencies=""/>
-      <Unknown index="960" dependencies=""/>
-      <Unknown index="961" dependencies=""/>
-      <Unknown index="962" dependencies=""/>
-      <Unknown index="963" dependencies=""/>
-      <Unknown index="964" dependencies=""/>
-      <Unknown index="965" dependencies=""/>
-      <Unknown index="966" dependencies=""/>
-      <Unknown index="967" dependencies=""/>
-      <Unknown index="968" dependencies=""/>
-      <Unknown index="969" dependencies=""/>
-      <Unknown index="970" dependencies=""/>
-      <Unknown index="971" dependencies=""/>
-      <Unknown index="972" dependencies=""/>
-      <Unknown index="973" dependencies=""/>
-      <Unknown index="974" dependencies=""/>
-      <Unknown index="975" dependencies=""/>
-      <Unknown index="976" dependencies=""/>
-      <Unknown index="977" dependencies=""/>
-      <Unknown index="978" dependencies=""/>
-      <Unknown index="979" dependencies=""/>
-      <Unknown index="980" dependencies=""/>
-      <Unknown index="981" dependencies=""/>
-      <Unknown index="982" dependencies=""/>
-      <Unknown index="983" dependencies=""/>
-      <Unknown index="984" dependencies=""/>
-      <Unknown index="985" dependencies=""/>
-      <Unknown index="986" dependencies=""/>
-      <Unknown index="987" dependencies=""/>
-      <Unknown index="988" dependencies=""/>
-      <Unknown index="989" dependencies=""/>
-      <Unknown index="990" dependencies=""/>
-      <Unknown index="991" dependencies=""/>
-      <Unknown index="992" dependencies=""/>
-      <Unknown index="993" dependencies=""/>
-      <Unknown index="994" dependencies=""/>
-      <Unknown index="995" dependencies=""/>
-      <Unknown index="996" dependencies=""/>
-      <Unknown index="997" dependencies=""/>
-      <Unknown index="998" dependencies=""/>
-      <Unknown index="999" dependencies=""/>
-      <Unknown index="1000" dependencies=""/>
-      <Unknown index="1001" dependencies=""/>
-      <Unknown index="1002" dependencies=""/>
-      <Unknown index="1003" dependencies=""/>
-      <Unknown index="1004" dependencies=""/>
-      <Unknown index="1005" dependencies=""/>
-      <Unknown index="1006" dependencies=""/>
-      <Unknown index="1007" dependencies=""/>
-      <Unknown index="1008" dependencies=""/>
-      <Unknown index="1009" dependencies=""/>
-      <Unknown index="1010" dependencies=""/>
-      <Unknown index="1011" dependencies=""/>
-      <Unknown index="1012" dependencies=""/>
-      <Unknown index="1013" dependencies=""/>
-      <Unknown index="1014" dependencies=""/>
-      <Unknown index="1015" dependencies=""/>
-      <Unknown index="1016" dependencies=""/>
-      <Unknown index="1017" dependencies=""/>
-      <Unknown index="1018" dependencies=""/>
-      <Unknown index="1019" dependencies=""/>
-      <Unknown index="1020" dependencies=""/>
-      <Unknown index="1021" dependencies=""/>
-      <Unknown index="1022" dependencies=""/>
-      <Unknown index="1023" dependencies=""/>
-      <Unknown index="1024" dependencies=""/>
-      <Unknown index="1025" dependencies=""/>
-      <Unknown index="1026" dependencies=""/>
-      <Unknown index="1027" dependencies=""/>
-      <Unknown index="1028" dependencies=""/>
-      <Unknown index="1029" dependencies=""/>
-      <Unknown index="1030" dependencies=""/>
-      <Unknown index="1031" dependencies=""/>
-      <Unknown index="1032" dependencies=""/>
-      <Unknown index="1033" dependencies=""/>
-      <Unknown index="1034" dependencies=""/>
-      <Unknown index="1035" dependencies=""/>
-      <Unknown index="1036" dependencies=""/>
-      <Unknown index="1037" dependencies=""/>
-      <Unknown index="1038" dependencies=""/>
-      <Unknown index="1039" dependencies=""/>
-      <Unknown index="1040" dependencies=""/>
-      <Unknown index="1041" dependencies=""/>
-      <Unknown index="1042" dependencies=""/>
-      <Unknown index="1043" dependencies=""/>
-      <Unknown index="1044" dependencies=""/>
-      <Unknown index="1045" dependencies=""/>
-      <Unknown index="1046" dependencies=""/>
-      <Unknown index="1047" dependencies=""/>
-      <Unknown index="1048" dependencies=""/>
-      <Unknown index="1049" dependencies=""/>
-      <Unknown index="1050" dependencies=""/>
-      <Unknown index="1051" dependencies=""/>
-      <Unknown index="1052" dependencies=""/>
-      <Unknown index="1053" dependencies=""/>
-      <Unknown index="1054" dependencies=""/>
-      <Unknown index="1055" dependencies=""/>
-      <Unknown index="1056" dependencies=""/>
-      <Unknown index="1057" dependencies=""/>
-      <Unknown index="1058" dependencies=""/>
-      <Unknown index="1059" dependencies=""/>
-      <Unknown index="1060" dependencies=""/>
-      <Unknown index="1061" dependencies=""/>
-      <Unknown index="1062" dependencies=""/>
-      <Unknown index="1063" dependencies=""/>
-      <Unknown index="1064" dependencies=""/>
-      <Unknown index="1065" dependencies=""/>
-      <Unknown index="1066" dependencies=""/>
-      <Unknown index="1067" dependencies=""/>
-      <Unknown index="1068" dependencies=""/>
-      <Unknown index="1069" dependencies=""/>
-      <Unknown index="1070" dependencies=""/>
-      <Unknown index="1071" dependencies=""/>
-      <Unknown index="1072" dependencies=""/>
-      <Unknown index="1073" dependencies=""/>
-      <Unknown index="1074" dependencies=""/>
-      <Unknown index="1075" dependencies=""/>
-      <Unknown index="1076" dependencies=""/>
-      <Unknown index="1077" dependencies=""/>
-      <Unknown index="1078" dependencies=""/>
-      <Unknown index="1079" dependencies=""/>
-      <Unknown index="1080" dependencies=""/>
-      <Unknown index="1081" dependencies=""/>
-      <Unknown index="1082" dependencies=""/>
-      <Unknown index="1083" dependencies=""/>
-      <Unknown index="1084" dependencies=""/>
-      <Unknown index="1085" dependencies=""/>
-      <Unknown index="1086" dependencies=""/>
-      <Unknown index="1087" dependencies=""/>
-      <Unknown index="1088" dependencies=""/>
-      <Unknown index="1089" dependencies=""/>
-      <Unknown index="1090" dependencies=""/>
-      <Unknown index="1091" dependencies=""/>
-      <Unknown index="1092" dependencies=""/>
-      <Unknown index="1093" dependencies=""/>
-      <Unknown index="1094" dependencies=""/>
-      <Unknown index="1095" dependencies=""/>
-      <Unknown index="1096" dependencies=""/>
-      <Unknown index="1097" dependencies=""/>
-      <Unknown index="1098" dependencies=""/>
-      <Unknown index="1099" dependencies=""/>
-      <Unknown index="1100" dependencies=""/>
-      <Unknown index="1101" dependencies=""/>
-      <Unknown index="1102" dependencies=""/>
-      <Unknown index="1103" dependencies=""/>
-      <Unknown index="1104" dependencies=""/>
-      <Unknown index="1105" dependencies=""/>
-      <Unknown index="1106" dependencies=""/>
-      <Unknown index="1107" dependencies=""/>
-      <Unknown index="1108" dependencies=""/>
-      <Unknown index="1109" dependencies=""/>
-      <Unknown index="1110" dependencies=""/>
-      <Unknown index="1111" dependencies=""/>
-      <Unknown index="1112" dependencies=""/>
-      <Unknown index="1113" dependencies=""/>
-      <Unknown index="1114" dependencies=""/>
-      <Unknown index="1115" dependencies=""/>
-      <Unknown index="1116" dependencies=""/>
-      <Unknown index="1117" dependencies=""/>
-      <Unknown index="1118" dependencies=""/>
-      <Unknown index="1119" dependencies=""/>
-      <Unknown index="1120" dependencies=""/>
-      <Unknown index="1121" dependencies=""/>
-      <Unknown index="1122" dependencies=""/>
-      <Unknown index="1123" dependencies=""/>
-      <Unknown index="1124" dependencies=""/>
-      <Unknown index="1125" dependencies=""/>
-      <Unknown index="1126" dependencies=""/>
-      <Unknown index="1127" dependencies=""/>
-      <Unknown index="1128" dependencies=""/>
-      <Unknown index="1129" dependencies=""/>
-      <Unknown index="1130" dependencies=""/>
-      <Unknown index="1131" dependencies=""/>
-      <Unknown index="1132" dependencies=""/>
-      <Unknown index="1133" dependencies=""/>
-      <Unknown index="1134" dependencies=""/>
-      <Unknown index="1135" dependencies=""/>
-      <Unknown index="1136" dependencies=""/>
-      <Unknown index="1137" dependencies=""/>
-      <Unknown index="1138" dependencies=""/>
-      <Unknown index="1139" dependencies=""/>
-      <Unknown index="1140" dependencies=""/>
-      <Unknown index="1141" dependencies=""/>
-      <Unknown index="1142" dependencies=""/>
-      <Unknown index="1143" dependencies=""/>
-      <Unknown index="1144" dependencies=""/>
-      <Unknown index="1145" dependencies=""/>
-      <Unknown index="1146" dependencies=""/>
-      <Unknown index="1147" dependencies=""/>
-      <Unknown index="1148" dependencies=""/>
-      <Unknown index="1149" dependencies=""/>
-      <Unknown index="1150" dependencies=""/>
-      <Unknown index="1151" dependencies=""/>
-      <Unknown index="1152" dependencies=""/>
-      <Unknown index="1153" dependencies=""/>
-      <Unknown index="1154" dependencies=""/>
-      <Unknown index="1155" dependencies=""/>
-      <Unknown index="1156" dependencies=""/>
-      <Unknown index="1157" dependencies=""/>
-      <Unknown index="1158" dependencies=""/>
-      <Unknown index="1159" dependencies=""/>
-      <Unknown index="1160" dependencies=""/>
-      <Unknown index="1161" dependencies=""/>
-      <Unknown index="1162" dependencies=""/>
-      <Unknown index="1163" dependencies=""/>
-      <Unknown index="1164" dependencies=""/>
-      <Unknown index="1165" dependencies=""/>
-      <Unknown index="1166" dependencies=""/>
-      <Unknown index="1167" dependencies=""/>
-      <Unknown index="1168" dependencies=""/>
-      <Unknown index="1169" dependencies=""/>
-      <Unknown index="1170" dependencies=""/>
-      <Unknown index="1171" dependencies=""/>
-      <Unknown index="1172" dependencies=""/>
-      <Unknown index="1173" dependencies=""/>
-      <Unknown index="1174" dependencies=""/>
-      <Unknown index="1175" dependencies=""/>
-      <Unknown index="1176" dependencies=""/>
-      <Unknown index="1177" dependencies=""/>
-      <Unknown index="1178" dependencies=""/>
-      <Unknown index="1179" dependencies=""/>
-      <Unknown index="1180" dependencies=""/>
-      <Unknown index="1181" dependencies=""/>
-      <Unknown index="1182" dependencies=""/>
-      <Unknown index="1183" dependencies=""/>
-      <Unknown index="1184" dependencies=""/>
-      <Unknown index="1185" dependencies=""/>
-      <Unknown index="1186" dependencies=""/>
-      <Unknown index="1187" dependencies=""/>
-      <Unknown index="1188" dependencies=""/>
-      <Unknown index="1189" dependencies=""/>
-      <Unknown index="1190" dependencies=""/>
-      <Unknown index="1191" dependencies=""/>
-      <Unknown index="1192" dependencies=""/>
-      <Unknown index="1193" dependencies=""/>
-      <Unknown index="1194" dependencies=""/>
-      <Unknown index="1195" dependencies=""/>
-      <Unknown index="1196" dependencies=""/>
-      <Unknown index="1197" dependencies=""/>
-      <Unknown index="1198" dependencies=""/>
-      <Unknown index="1199" dependencies=""/>
-      <Unknown index="1200" dependencies=""/>
-      <Unknown index="1201" dependencies=""/>
-      <Unknown index="1202" dependencies=""/>
-      <Unknown index="1203" dependencies=""/>
-      <Unknown index="1204" dependencies=""/>
-      <Unknown index="1205" dependencies=""/>
-      <Unknown index="1206" dependencies=""/>
-      <Unknown index="1207" dependencies=""/>
-      <Unknown index="1208" dependencies=""/>
-      <Unknown index="1209" dependencies=""/>
-      <Unknown index="1210" dependencies=""/>
-      <Unknown index="1211" dependencies=""/>
-      <Unknown index="1212" dependencies=""/>
-      <Unknown index="1213" dependencies=""/>
-      <Unknown index="1214" dependencies=""/>
-      <Unknown index="1215" dependencies=""/>
-      <Unknown index="1216" dependencies=""/>
-      <Unknown index="1217" dependencies=""/>
-      <Unknown index="1218" dependencies=""/>
-      <Unknown index="1219" dependencies=""/>
-      <Unknown index="1220" dependencies=""/>
-      <Unknown index="1221" dependencies=""/>
-      <Unknown index="1222" dependencies=""/>
-      <Unknown index="1223" dependencies=""/>
-      <Unknown index="1224" dependencies=""/>
-      <Unknown index="1225" dependencies=""/>
-      <Unknown index="1226" dependencies=""/>
-      <Unknown index="1227" dependencies=""/>
-      <Unknown index="1228" dependencies=""/>
-      <Unknown index="1229" dependencies=""/>
-      <Unknown index="1230" dependencies=""/>
-      <Unknown index="1231" dependencies=""/>
-      <Unknown index="1232" dependencies=""/>
-      <Unknown index="1233" dependencies=""/>
-      <Unknown index="1234" dependencies=""/>
-      <Unknown index="1235" dependencies=""/>
-      <Unknown index="1236" dependencies=""/>
-      <Unknown index="1237" dependencies=""/>
-      <Unknown index="1238" dependencies=""/>
-      <Unknown index="1239" dependencies=""/>
-      <Unknown index="1240" dependencies=""/>
-      <Unknown index="1241" dependencies=""/>
-      <Unknown index="1242" dependencies=""/>
-      <Unknown index="1243" dependencies=""/>
-      <Unknown index="1244" dependencies=""/>
-      <Unknown index="1245" dependencies=""/>
-      <Unknown index="1246" dependencies=""/>
-      <Unknown index="1247" dependencies=""/>
-      <Unknown index="1248" dependencies=""/>
-      <Unknown index="1249" dependencies=""/>
-      <Unknown index="1250" dependencies=""/>
-      <Unknown index="1251" dependencies=""/>
-      <Unknown index="1252" dependencies=""/>
-      <Unknown index="1253" dependencies=""/>
-      <Unknown index="1254" dependencies=""/>
-      <Unknown index="1255" dependencies=""/>
-      <Unknown index="1256" dependencies=""/>
-      <Unknown index="1257" dependencies=""/>
-      <Unknown index="1258" dependencies=""/>
-      <Unknown index="1259" dependencies=""/>
-      <Unknown index="1260" dependencies=""/>
-      <Unknown index="1261" dependencies=""/>
-      <Unknown index="1262" dependencies=""/>
-      <Unknown index="1263" dependencies=""/>
-      <Unknown index="1264" dependencies=""/>
-      <Unknown index="1265" dependencies=""/>
-      <Unknown index="1266" dependencies=""/>
-      <Unknown index="1267" dependencies=""/>
-      <Unknown index="1268" dependencies=""/>
-      <Unknown index="1269" dependencies=""/>
-      <Unknown index="1270" dependencies=""/>
-      <Unknown index="1271" dependencies=""/>
-      <Unknown index="1272" dependencies=""/>
-      <Unknown index="1273" dependencies=""/>
-      <Unknown index="1274" dependencies=""/>
-      <Unknown index="1275" dependencies=""/>
-      <Unknown index="1276" dependencies=""/>
-      <Unknown index="1277" dependencies=""/>
-      <Unknown index="1278" dependencies=""/>
-      <Unknown index="1279" dependencies=""/>
-      <Unknown index="1280" dependencies=""/>
-      <Unknown index="1281" dependencies=""/>
-      <Unknown index="1282" dependencies=""/>
-      <Unknown index="1283" dependencies=""/>
-      <Unknown index="1284" dependencies=""/>
-      <Unknown index="1285" dependencies=""/>
-      <Unknown index="1286" dependencies=""/>
-      <Unknown index="1287" dependencies=""/>
-      <Unknown index="1288" dependencies=""/>
-      <Unknown index="1289" dependencies=""/>
-      <Unknown index="1290" dependencies=""/>
-      <Unknown index="1291" dependencies=""/>
-      <Unknown index="1292" dependencies=""/>
-      <Unknown index="1293" dependencies=""/>
-      <Unknown index="1294" dependencies=""/>
-      <Unknown index="1295" dependencies=""/>
-      <Unknown index="1296" dependencies=""/>
-      <Unknown index="1297" dependencies=""/>
-      <Unknown index="1298" dependencies=""/>
-      <Unknown index="1299" dependencies=""/>
-      <Unknown index="1300" dependencies=""/>
-      <Unknown index="1301" dependencies=""/>
-      <Unknown index="1302" dependencies=""/>
-      <Unknown index="1303" dependencies=""/>
-      <Unknown index="1304" dependencies=""/>
-      <Unknown index="1305" dependencies=""/>
-      <Unknown index="1306" dependencies=""/>
-      <Unknown index="1307" dependencies=""/>
-      <Unknown index="1308" dependencies=""/>
-      <Unknown index="1309" dependencies=""/>
-      <Unknown index="1310" dependencies=""/>
-      <Unknown index="1311" dependencies=""/>
-      <Unknown index="1312" dependencies=""/>
-      <Unknown index="1313" dependencies=""/>
-      <Unknown index="1314" dependencies=""/>
-      <Unknown index="1315" dependencies=""/>
-      <Unknown index="1316" dependencies=""/>
-      <Unknown index="1317" dependencies=""/>
-      <Unknown index="1318" dependencies=""/>
-      <Unknown index="1319" dependencies=""/>
-      <Unknown index="1320" dependencies=""/>
-      <Unknown index="1321" dependencies=""/>
-      <Unknown index="1322" dependencies=""/>
-      <Unknown index="1323" dependencies=""/>
-      <Unknown index="1324" dependencies=""/>
-      <Unknown index="1325" dependencies=""/>
-      <Unknown index="1326" dependencies=""/>
-      <Unknown index="1327" dependencies=""/>
-      <Unknown index="1328" dependencies=""/>
-      <Unknown index="1329" dependencies=""/>
-      <Unknown index="1330" dependencies=""/>
-      <Unknown index="1331" dependencies=""/>
-      <Unknown index="1332" dependencies=""/>
-      <Unknown index="1333" dependencies=""/>
-      <Unknown index="1334" dependencies=""/>
-      <Unknown index="1335" dependencies=""/>
-      <Unknown index="1336" dependencies=""/>
-      <Unknown index="1337" dependencies=""/>
-      <Unknown index="1338" dependencies=""/>
-      <Unknown index="1339" dependencies=""/>
-      <Unknown index="1340" dependencies=""/>
-      <Unknown index="1341" dependencies=""/>
-      <Unknown index="1342" dependencies=""/>
-      <Unknown index="1343" dependencies=""/>
-      <Unknown index="1344" dependencies=""/>
-      <Unknown index="1345" dependencies=""/>
-      <Unknown index="1346" dependencies=""/>
-      <Unknown index="1347" dependencies=""/>
-      <Unknown index="1348" dependencies=""/>
-      <Unknown index="1349" dependencies=""/>
-      <Unknown index="1350" dependencies=""/>
-      <Unknown index="1351" dependencies=""/>
-      <Unknown index="1352" dependencies=""/>
-      <Unknown index="1353" dependencies=""/>
-      <Unknown index="1354" dependencies=""/>
-      <Unknown index="1355" dependencies=""/>
-      <Unknown index="1356" dependencies=""/>
-      <Unknown index="1357" dependencies=""/>
-      <Unknown index="1358" dependencies=""/>
-      <Unknown index="1359" dependencies=""/>
-      <Unknown index="1360" dependencies=""/>
-      <Unknown index="1361" dependencies=""/>
-      <Unknown index="1362" dependencies=""/>
-      <Unknown index="1363" dependencies=""/>
-      <Unknown index="1364" dependencies=""/>
-      <Unknown index="1365" dependencies=""/>
-      <Unknown index="1366" dependencies=""/>
-      <Unknown index="1367" dependencies=""/>
-      <Unknown index="1368" dependencies=""/>
-      <Unknown index="1369" dependencies=""/>
-      <Unknown index="1370" dependencies=""/>
-      <Unknown index="1371" dependencies=""/>
-      <Unknown index="1372" dependencies=""/>
-      <Unknown index="1373" dependencies=""/>
-      <Unknown index="1374" dependencies=""/>
-      <Unknown index="1375" dependencies=""/>
-      <Unknown index="1376" dependencies=""/>
-      <Unknown index="1377" dependencies=""/>
-      <Unknown index="1378" dependencies=""/>
-      <Unknown index="1379" dependencies=""/>
-      <Unknown index="1380" dependencies=""/>
-      <Unknown index="1381" dependencies=""/>
-      <Unknown index="1382" dependencies=""/>
-      <Unknown index="1383" dependencies=""/>
-      <Unknown index="1384" dependencies=""/>
-      <Unknown index="1385" dependencies=""/>
-      <Unknown index="1386" dependencies=""/>
-      <Unknown index="1387" dependencies=""/>
-      <Unknown index="1388" dependencies=""/>
-      <Unknown index="1389" dependencies=""/>
-      <Unknown index="1390" dependencies=""/>
-      <Unknown index="1391" dependencies=""/>
-      <Unknown index="1392" dependencies=""/>
-      <Unknown index="1393" dependencies=""/>
-      <Unknown index="1394" dependencies=""/>
-      <Unknown index="1395" dependencies=""/>
-      <Unknown index="1396" dependencies=""/>
-      <Unknown index="1397" dependencies=""/>
-      <Unknown index="1398" dependencies=""/>
-      <Unknown index="1399" dependencies=""/>
-      <Unknown index="1400" dependencies=""/>
-      <Unknown index="1401" dependencies=""/>
-      <Unknown index="1402" dependencies=""/>
-      <Unknown index="1403" dependencies=""/>
-      <Unknown index="1404" dependencies=""/>
-      <Unknown index="1405" dependencies=""/>
-      <Unknown index="1406" dependencies=""/>
-      <Unknown index="1407" dependencies=""/>
-      <Unknown index="1408" dependencies=""/>
-      <Unknown index="1409" dependencies=""/>
-      <Unknown index="1410" dependencies=""/>
-      <Unknown index="1411" dependencies=""/>
-      <Unknown index="1412" dependencies=""/>
-      <Unknown index="1413" dependencies=""/>
-      <Unknown index="1414" dependencies=""/>
-      <Unknown index="1415" dependencies=""/>
-      <Unknown index="1416" dependencies=""/>
-      <Unknown index="1417" dependencies=""/>
-      <Unknown index="1418" dependencies=""/>
-      <Unknown index="1419" dependencies=""/>
-      <Unknown index="1420" dependencies=""/>
-      <Unknown index="1421" dependencies=""/>
-      <Unknown index="1422" dependencies=""/>
-      <Unknown index="1423" dependencies=""/>
-      <Unknown index="1424" dependencies=""/>
-      <Unknown index="1425" dependencies=""/>
-      <Unknown index="1426" dependencies=""/>
-      <Unknown index="1427" dependencies=""/>
-      <Unknown index="1428" dependencies=""/>
-      <Unknown index="1429" dependencies=""/>
-      <Unknown index="1430" dependencies=""/>
-      <Unknown index="1431" dependencies=""/>
-      <Unknown index="1432" dependencies=""/>
-      <Unknown index="1433" dependencies=""/>
-      <Unknown index="1434" dependencies=""/>
-      <Unknown index="1435" dependencies=""/>
-      <Unknown index="1436" dependencies=""/>
-      <Unknown index="1437" dependencies=""/>
-      <Unknown index="1438" dependencies=""/>
-      <Unknown index="1439" dependencies=""/>
-      <Unknown index="1440" dependencies=""/>
-      <Unknown index="1441" dependencies=""/>
-      <Unknown index="1442" dependencies=""/>
-      <Unknown index="1443" dependencies=""/>
-      <Unknown index="1444" dependencies=""/>
-      <Unknown index="1445" dependencies=""/>
-      <Unknown index="1446" dependencies=""/>
-      <Unknown index="1447" dependencies=""/>
-      <Unknown index="1448" dependencies=""/>
-      <Unknown index="1449" dependencies=""/>
-      <Unknown index="1450" dependencies=""/>
-      <Unknown index="1451" dependencies=""/>
-      <Unknown index="1452" dependencies=""/>
-      <Unknown index="1453" dependencies=""/>
-      <Unknown index="1454" dependencies=""/>
-      <Unknown index="1455" dependencies=""/>
-      <Unknown index="1456" dependencies=""/>
-      <Unknown index="1457" dependencies=""/>
-      <Unknown index="1458" dependencies=""/>
-      <Unknown index="1459" dependencies=""/>
-      <Unknown index="1460" dependencies=""/>
-      <Unknown index="1461" dependencies=""/>
-      <Unknown index="1462" dependencies=""/>
-      <Unknown index="1463" dependencies=""/>
-      <Unknown index="1464" dependencies=""/>
-      <Unknown index="1465" dependencies=""/>
-      <Unknown index="1466" dependencies=""/>
-      <Unknown index="1467" dependencies=""/>
-      <Unknown index="1468" dependencies=""/>
-      <Unknown index="1469" dependencies=""/>
-      <Unknown index="1470" dependencies=""/>
-      <Unknown index="1471" dependencies=""/>
-      <Unknown index="1472" dependencies=""/>
-      <Unknown index="1473" dependencies=""/>
-      <Unknown index="1474" dependencies=""/>
-      <Unknown index="1475" dependencies=""/>
-      <Unknown index="1476" dependencies=""/>
-      <Unknown index="1477" dependencies=""/>
-      <Unknown index="1478" dependencies=""/>
-      <Unknown index="1479" dependencies=""/>
-      <Unknown index="1480" dependencies=""/>
-      <Unknown index="1481" dependencies=""/>
-      <Unknown index="1482" dependencies=""/>
-      <Unknown index="1483" dependencies=""/>
-      <Unknown index="1484" dependencies=""/>
-      <Unknown index="1485" dependencies=""/>
-      <Unknown index="1486" dependencies=""/>
-      <Unknown index="1487" dependencies=""/>
-      <Unknown index="1488" dependencies=""/>
-      <Unknown index="1489" dependencies=""/>
-      <Unknown index="1490" dependencies=""/>
-      <Unknown index="1491" dependencies=""/>
-      <Unknown index="1492" dependencies=""/>
-      <Unknown index="1493" dependencies=""/>
-      <Unknown index="1494" dependencies=""/>
-      <Unknown index="1495" dependencies=""/>
-      <Unknown index="1496" dependencies=""/>
-      <Unknown index="1497" dependencies=""/>
-      <Unknown index="1498" dependencies=""/>
-      <Unknown index="1499" dependencies=""/>
-      <Unknown index="1500" dependencies=""/>
-      <Unknown index="1501" dependencies=""/>
-      <Unknown index="1502" dependencies=""/>
-      <Unknown index="1503" dependencies=""/>
-      <Unknown index="1504" dependencies=""/>
-      <Unknown index="1505" dependencies=""/>
-      <Unknown index="1506" dependencies=""/>
-      <Unknown index="1507" dependencies=""/>
-      <Unknown index="1508" dependencies=""/>
-      <Unknown index="1509" dependencies=""/>
-      <Unknown index="1510" dependencies=""/>
-      <Unknown index="1511" dependencies=""/>
-      <Unknown index="1512" dependencies=""/>
-      <Unknown index="1513" dependencies=""/>
-      <Unknown index="1514" dependencies=""/>
-      <Unknown index="1515" dependencies=""/>
-      <Unknown index="1516" dependencies=""/>
-      <Unknown index="1517" dependencies=""/>
-      <Unknown index="1518" dependencies=""/>
-      <Unknown index="1519" dependencies=""/>
-      <Unknown index="1520" dependencies=""/>
-      <Unknown index="1521" dependencies=""/>
-      <Unknown index="1522" dependencies=""/>
-      <Unknown index="1523" dependencies=""/>
-      <Unknown index="1524" dependencies=""/>
-      <Unknown index="1525" dependencies=""/>
-      <Unknown index="1526" dependencies=""/>
-      <Unknown index="1527" dependencies=""/>
-      <Unknown index="1528" dependencies=""/>
-      <Unknown index="1529" dependencies=""/>
-      <Unknown index="1530" dependencies=""/>
-      <Unknown index="1531" dependencies=""/>
-      <Unknown index="1532" dependencies=""/>
-      <Unknown index="1533" dependencies=""/>
-      <Unknown index="1534" dependencies=""/>
-      <Unknown index="1535" dependencies=""/>
-      <Unknown index="1536" dependencies=""/>
-      <Unknown index="1537" dependencies=""/>
-      <Unknown index="1538" dependencies=""/>
-      <Unknown index="1539" dependencies=""/>
-      <Unknown index="1540" dependencies=""/>
-      <Unknown index="1541" dependencies=""/>
-      <Unknown index="1542" dependencies=""/>
-      <Unknown index="1543" dependencies=""/>
-      <Unknown index="1544" dependencies=""/>
-      <Unknown index="1545" dependencies=""/>
-      <Unknown index="1546" dependencies=""/>
-      <Unknown index="1547" dependencies=""/>
-      <Unknown index="1548" dependencies=""/>
-      <Unknown index="1549" dependencies=""/>
-      <Unknown index="1550" dependencies=""/>
-      <Unknown index="1551" dependencies=""/>
-      <Unknown index="1552" dependencies=""/>
-      <Unknown index="1553" dependencies=""/>
-      <Unknown index="1554" dependencies=""/>
-      <Unknown index="1555" dependencies=""/>
-      <Unknown index="1556" dependencies=""/>
-      <Unknown index="1557" dependencies=""/>
-      <Unknown index="1558" dependencies=""/>
-      <Unknown index="1559" dependencies=""/>
-      <Unknown index="1560" dependencies=""/>
-      <Unknown index="1561" dependencies=""/>
-      <Unknown index="1562" dependencies=""/>
-      <Unknown index="1563" dependencies=""/>
-      <Unknown index="1564" dependencies=""/>
-      <Unknown index="1565" dependencies=""/>
-      <Unknown index="1566" dependencies=""/>
-      <Unknown index="1567" dependencies=""/>
-      <Unknown index="1568" dependencies=""/>
-      <Unknown index="1569" dependencies=""/>
-      <Unknown index="1570" dependencies=""/>
-      <Unknown index="1571" dependencies=""/>
-      <Unknown index="1572" dependencies=""/>
-      <Unknown index="1573" dependencies=""/>
-      <Unknown index="1574" dependencies=""/>
-      <Unknown index="1575" dependencies=""/>
-      <Unknown index="1576" dependencies=""/>
-      <Unknown index="1577" dependencies=""/>
-      <Unknown index="1578" dependencies=""/>
-      <Unknown index="1579" dependencies=""/>
-      <Unknown index="1580" dependencies=""/>
-      <Unknown index="1581" dependencies=""/>
-      <Unknown index="1582" dependencies=""/>
-      <Unknown index="1583" dependencies=""/>
-      <Unknown index="1584" dependencies=""/>
-      <Unknown index="1585" dependencies=""/>
-      <Unknown index="1586" dependencies=""/>
-      <Unknown index="1587" dependencies=""/>
-      <Unknown index="1588" dependencies=""/>
-      <Unknown index="1589" dependencies=""/>
-      <Unknown index="1590" dependencies=""/>
-      <Unknown index="1591" dependencies=""/>
-      <Unknown index="1592" dependencies=""/>
-      <Unknown index="1593" dependencies=""/>
-      <Unknown index="1594" dependencies=""/>
-      <Unknown index="1595" dependencies=""/>
-      <Unknown index="1596" dependencies=""/>
-      <Unknown index="1597" dependencies=""/>
-      <Unknown index="1598" dependencies=""/>
-      <Unknown index="1599" dependencies=""/>
-      <Unknown index="1600" dependencies=""/>
-      <Unknown index="1601" dependencies=""/>
-      <Unknown index="1602" dependencies=""/>
-      <Unknown index="1603" dependencies=""/>
-      <Unknown index="1604" dependencies=""/>
-      <Unknown index="1605" dependencies=""/>
-      <Unknown index="1606" dependencies=""/>
-      <Unknown index="1607" dependencies=""/>
-      <Unknown index="1608" dependencies=""/>
-      <Unknown index="1609" dependencies=""/>
-      <Unknown index="1610" dependencies=""/>
-      <Unknown index="1611" dependencies=""/>
-      <Unknown index="1612" dependencies=""/>
-      <Unknown index="1613" dependencies=""/>
-      <Unknown index="1614" dependencies=""/>
-      <Unknown index="1615" dependencies=""/>
-      <Unknown index="1616" dependencies=""/>
-      <Unknown index="1617" dependencies=""/>
-      <Unknown index="1618" dependencies=""/>
-      <Unknown index="1619" dependencies=""/>
-      <Unknown index="1620" dependencies=""/>
-      <Unknown index="1621" dependencies=""/>
-      <Unknown index="1622" dependencies=""/>
-      <Unknown index="1623" dependencies=""/>
-      <Unknown index="1624" dependencies=""/>
-      <Unknown index="1625" dependencies=""/>
-      <Unknown index="1626" dependencies=""/>
-      <Unknown index="1627" dependencies=""/>
-      <Unknown index="1628" dependencies=""/>
-      <Unknown index="1629" dependencies=""/>
-      <Unknown index="1630" dependencies=""/>
-      <Unknown index="1631" dependencies=""/>
-      <Unknown index="1632" dependencies=""/>
-      <Unknown index="1633" dependencies=""/>
-      <Unknown index="1634" dependencies=""/>
-      <Unknown index="1635" dependencies=""/>
-      <Unknown index="1636" dependencies=""/>
-      <Unknown index="1637" dependencies=""/>
-      <Unknown index="1638" dependencies=""/>
-      <Unknown index="1639" dependencies=""/>
-      <Unknown index="1640" dependencies=""/>
-      <Unknown index="1641" dependencies=""/>
-      <Unknown index="1642" dependencies=""/>
-      <Unknown index="1643" dependencies=""/>
-      <Unknown index="1644" dependencies=""/>
-      <Unknown index="1645" dependencies=""/>
-      <Unknown index="1646" dependencies=""/>
-      <Unknown index="1647" dependencies=""/>
-      <Unknown index="1648" dependencies=""/>
-      <Unknown index="1649" dependencies=""/>
-      <Unknown index="1650" dependencies=""/>
-      <Unknown index="1651" dependencies=""/>
-      <Unknown index="1652" dependencies=""/>
-      <Unknown index="1653" dependencies=""/>
-      <Unknown index="1654" dependencies=""/>
-      <Unknown index="1655" dependencies=""/>
-      <Unknown index="1656" dependencies=""/>
-      <Unknown index="1657" dependencies=""/>
-      <Unknown index="1658" dependencies=""/>
-      <Unknown index="1659" dependencies=""/>
-      <Unknown index="1660" dependencies=""/>
-      <Unknown index="1661" dependencies=""/>
-      <Unknown index="1662" dependencies=""/>
-      <Unknown index="1663" dependencies=""/>
-      <Unknown index="1664" dependencies=""/>
-      <Unknown index="1665" dependencies=""/>
-      <Unknown index="1666" dependencies=""/>
-      <Unknown index="1667" dependencies=""/>
-      <Unknown index="1668" dependencies=""/>
-      <Unknown index="1669" dependencies=""/>
-      <Unknown index="1670" dependencies=""/>
-      <Unknown index="1671" dependencies=""/>
-      <Unknown index="1672" dependencies=""/>
-      <Unknown index="1673" dependencies=""/>
-      <Unknown index="1674" dependencies=""/>
-      <Unknown index="1675" dependencies=""/>
-      <Unknown index="1676" dependencies=""/>
-      <Unknown index="1677" dependencies=""/>
-      <Unknown index="1678" dependencies=""/>
-      <Unknown index="1679" dependencies=""/>
-      <Unknown index="1680" dependencies=""/>
-      <Unknown index="1681" dependencies=""/>
-      <Unknown index="1682" dependencies=""/>
-      <Unknown index="1683" dependencies=""/>
-      <Unknown index="1684" dependencies=""/>
-      <Unknown index="1685" dependencies=""/>
-      <Unknown index="1686" dependencies=""/>
-      <Unknown index="1687" dependencies=""/>
-      <Unknown index="1688" dependencies=""/>
-      <Unknown index="1689" dependencies=""/>
-      <Unknown index="1690" dependencies=""/>
-      <Unknown index="1691" dependencies=""/>
-      <Unknown index="1692" dependencies=""/>
-      <Unknown index="1693" dependencies=""/>
-      <Unknown index="1694" dependencies=""/>
-      <Unknown index="1695" dependencies=""/>
-      <Unknown index="1696" dependencies=""/>
-      <Unknown index="1697" dependencies=""/>
-      <Unknown index="1698" dependencies=""/>
-      <Unknown index="1699" dependencies=""/>
-      <Unknown index="1700" dependencies=""/>
-      <Unknown index="1701" dependencies=""/>
-      <Unknown index="1702" dependencies=""/>
-      <Unknown index="1703" dependencies=""/>
-      <Unknown index="1704" dependencies=""/>
-      <Unknown index="1705" dependencies=""/>
-      <Unknown index="1706" dependencies=""/>
-      <Unknown index="1707" dependencies=""/>
-      <Unknown index="1708" dependencies=""/>
-      <Unknown index="1709" dependencies=""/>
-      <Unknown index="1710" dependencies=""/>
-      <Unknown index="1711" dependencies=""/>
-      <Unknown index="1712" dependencies=""/>
-      <Unknown index="1713" dependencies=""/>
-      <Unknown index="1714" dependencies=""/>
-      <Unknown index="1715" dependencies=""/>
-      <Unknown index="1716" dependencies=""/>
-      <Unknown index="1717" dependencies=""/>
-      <Unknown index="1718" dependencies=""/>
-      <Unknown index="1719" dependencies=""/>
-      <Unknown index="1720" dependencies=""/>
-      <Unknown index="1721" dependencies=""/>
-      <Unknown index="1722" dependencies=""/>
-      <Unknown index="1723" dependencies=""/>
-      <Unknown index="1724" dependencies=""/>
-      <Unknown index="1725" dependencies=""/>
-      <Unknown index="1726" dependencies=""/>
-      <Unknown index="1727" dependencies=""/>
-      <Unknown index="1728" dependencies=""/>
-      <Unknown index="1729" dependencies=""/>
-      <Unknown index="1730" dependencies=""/>
-      <Unknown index="1731" dependencies=""/>
-      <Unknown index="1732" dependencies=""/>
-      <Unknown index="1733" dependencies=""/>
-      <Unknown index="1734" dependencies=""/>
-      <Unknown index="1735" dependencies=""/>
-      <Unknown index="1736" dependencies=""/>
-      <Unknown index="1737" dependencies=""/>
-      <Unknown index="1738" dependencies=""/>
-      <Unknown index="1739" dependencies=""/>
-      <Unknown index="1740" dependencies=""/>
-      <Unknown index="1741" dependencies=""/>
-      <Unknown index="1742" dependencies=""/>
-      <Unknown index="1743" dependencies=""/>
-      <Unknown index="1744" dependencies=""/>
-      <Unknown index="1745" dependencies=""/>
-      <Unknown index="1746" dependencies=""/>
-      <Unknown index="1747" dependencies=""/>
-      <Unknown index="1748" dependencies=""/>
-      <Unknown index="1749" dependencies=""/>
-      <Unknown index="1750" dependencies=""/>
-      <Unknown index="1751" dependencies=""/>
-      <Unknown index="1752" dependencies=""/>
-      <Unknown index="1753" dependencies=""/>
-      <Unknown index="1754" dependencies=""/>
-      <Unknown index="1755" dependencies=""/>
-      <Unknown index="1756" dependencies=""/>
-      <Unknown index="1757" dependencies=""/>
-      <Unknown index="1758" dependencies=""/>
-      <Unknown index="1759" dependencies=""/>
-      <Unknown index="1760" dependencies=""/>
-      <Unknown index="1761" dependencies=""/>
-      <Unknown index="1762" dependencies=""/>
-      <Unknown index="1763" dependencies=""/>
-      <Unknown index="1764" dependencies=""/>
-      <Unknown index="1765" dependencies=""/>
-      <Unknown index="1766" dependencies=""/>
-      <Unknown index="1767" dependencies=""/>
-      <Unknown index="1768" dependencies=""/>
-      <Unknown index="1769" dependencies=""/>
-      <Unknown index="1770" dependencies=""/>
-      <Unknown index="1771" dependencies=""/>
-      <Unknown index="1772" dependencies=""/>
-      <Unknown index="1773" dependencies=""/>
-      <Unknown index="1774" dependencies=""/>
-      <Unknown index="1775" dependencies=""/>
-      <Unknown index="1776" dependencies=""/>
-      <Unknown index="1777" dependencies=""/>
-      <Unknown index="1778" dependencies=""/>
-      <Unknown index="1779" dependencies=""/>
-      <Unknown index="1780" dependencies=""/>
-      <Unknown index="1781" dependencies=""/>
-      <Unknown index="1782" dependencies=""/>
-      <Unknown index="1783" dependencies=""/>
-      <Unknown index="1784" dependencies=""/>
-      <Unknown index="1785" dependencies=""/>
-      <Unknown index="1786" dependencies=""/>
-      <Unknown index="1787" dependencies=""/>
-      <Unknown index="1788" dependencies=""/>
-      <Unknown index="1789" dependencies=""/>
-      <Unknown index="1790" dependencies=""/>
-      <Unknown index="1791" dependencies=""/>
-      <Unknown index="1792" dependencies=""/>
-      <Unknown index="1793" dependencies=""/>
-      <Unknown index="1794" dependencies=""/>
-      <Unknown index="1795" dependencies=""/>
-      <Unknown index="1796" dependencies=""/>
-      <Unknown index="1797" dependencies=""/>
-      <Unknown index="1798" dependencies=""/>
-      <Unknown index="1799" dependencies=""/>
-      <Unknown index="1800" dependencies=""/>
-      <Unknown index="1801" dependencies=""/>
-      <Unknown index="1802" dependencies=""/>
-      <Unknown index="1803" dependencies=""/>
-      <Unknown index="1804" dependencies=""/>
-      <Unknown index="1805" dependencies=""/>
-      <Unknown index="1806" dependencies=""/>
-      <Unknown index="1807" dependencies=""/>
-      <Unknown index="1808" dependencies=""/>
-      <Unknown index="1809" dependencies=""/>
-      <Unknown index="1810" dependencies=""/>
-      <Unknown index="1811" dependencies=""/>
-      <Unknown index="1812" dependencies=""/>
-      <Unknown index="1813" dependencies=""/>
-      <Unknown index="1814" dependencies=""/>
-      <Unknown index="1815" dependencies=""/>
-      <Unknown index="1816" dependencies=""/>
-      <Unknown index="1817" dependencies=""/>
-      <Unknown index="1818" dependencies=""/>
-      <Unknown index="1819" dependencies=""/>
-      <Unknown index="1820" dependencies=""/>
-      <Unknown index="1821" dependencies=""/>
-      <Unknown index="1822" dependencies=""/>
-      <Unknown index="1823" dependencies=""/>
-      <Unknown index="1824" dependencies=""/>
-      <Unknown index="1825" dependencies=""/>
-      <Unknown index="1826" dependencies=""/>
-      <Unknown index="1827" dependencies=""/>
-      <Unknown index="1828" dependencies=""/>
-      <Unknown index="1829" dependencies=""/>
-      <Unknown index="1830" dependencies=""/>
-      <Unknown index="1831" dependencies=""/>
-      <Unknown index="1832" dependencies=""/>
-      <Unknown index="1833" dependencies=""/>
-      <Unknown index="1834" dependencies=""/>
-      <Unknown index="1835" dependencies=""/>
-      <Unknown index="1836" dependencies=""/>
-      <Unknown index="1837" dependencies=""/>
-      <Unknown index="1838" dependencies=""/>
-      <Unknown index="1839" dependencies=""/>
-      <Unknown index="1840" dependencies=""/>
-      <Unknown index="1841" dependencies=""/>
-      <Unknown index="1842" dependencies=""/>
-      <Unknown index="1843" dependencies=""/>
-      <Unknown index="1844" dependencies=""/>
-      <Unknown index="1845" dependencies=""/>
-      <Unknown index="1846" dependencies=""/>
-      <Unknown index="1847" dependencies=""/>
-      <Unknown index="1848" dependencies=""/>
-      <Unknown index="1849" dependencies=""/>
-      <Unknown index="1850" dependencies=""/>
-      <Unknown index="1851" dependencies=""/>
-      <Unknown index="1852" dependencies=""/>
-      <Unknown index="1853" dependencies=""/>
-      <Unknown index="1854" dependencies=""/>
-      <Unknown index="1855" dependencies=""/>
-      <Unknown index="1856" dependencies=""/>
-      <Unknown index="1857" dependencies=""/>
-      <Unknown index="1858" dependencies=""/>
-      <Unknown index="1859" dependencies=""/>
-      <Unknown index="1860" dependencies=""/>
-      <Unknown index="1861" dependencies=""/>
-      <Unknown index="1862" dependencies=""/>
-      <Unknown index="1863" dependencies=""/>
-      <Unknown index="1864" dependencies=""/>
-      <Unknown index="1865" dependencies=""/>
-      <Unknown index="1866" dependencies=""/>
-      <Unknown index="1867" dependencies=""/>
-      <Unknown index="1868" dependencies=""/>
-      <Unknown index="1869" dependencies=""/>
-      <Unknown index="1870" dependencies=""/>
-      <Unknown index="1871" dependencies=""/>
-      <Unknown index="1872" dependencies=""/>
-      <Unknown index="1873" dependencies=""/>
-      <Unknown index="1874" dependencies=""/>
-      <Unknown index="1875" dependencies=""/>
-      <Unknown index="1876" dependencies=""/>
-      <Unknown index="1877" dependencies=""/>
-      <Unknown index="1878" dependencies=""/>
-      <Unknown index="1879" dependencies=""/>
-      <Unknown index="1880" dependencies=""/>
-      <Unknown index="1881" dependencies=""/>
-      <Unknown index="1882" dependencies=""/>
-      <Unknown index="1883" dependencies=""/>
-      <Unknown index="1884" dependencies=""/>
-      <Unknown index="1885" dependencies=""/>
-      <Unknown index="1886" dependencies=""/>
-      <Unknown index="1887" dependencies=""/>
-      <Unknown index="1888" dependencies=""/>
-      <Unknown index="1889" dependencies=""/>
-      <Unknown index="1890" dependencies=""/>
-      <Unknown index="1891" dependencies=""/>
-      <Unknown index="1892" dependencies=""/>
-      <Unknown index="1893" dependencies=""/>
-      <Unknown index="1894" dependencies=""/>
-      <Unknown index="1895" dependencies=""/>
-      <Unknown index="1896" dependencies=""/>
-      <Unknown index="1897" dependencies=""/>
-      <Unknown index="1898" dependencies=""/>
-      <Unknown index="1899" dependencies=""/>
-      <Unknown index="1900" dependencies=""/>
-      <Unknown index="1901" dependencies=""/>
-      <Unknown index="1902" dependencies=""/>
-      <Unknown index="1903" dependencies=""/>
-      <Unknown index="1904" dependencies=""/>
-      <Unknown index="1905" dependencies=""/>
-      <Unknown index="1906" dependencies=""/>
-      <Unknown index="1907" dependencies=""/>
-      <Unknown index="1908" dependencies=""/>
-      <Unknown index="1909" dependencies=""/>
-      <Unknown index="1910" dependencies=""/>
-      <Unknown index="1911" dependencies=""/>
-      <Unknown index="1912" dependencies=""/>
-      <Unknown index="1913" dependencies=""/>
-      <Unknown index="1914" dependencies=""/>
-      <Unknown index="1915" dependencies=""/>
-      <Unknown index="1916" dependencies=""/>
-      <Unknown index="1917" dependencies=""/>
-      <Unknown index="1918" dependencies=""/>
-      <Unknown index="1919" dependencies=""/>
-      <Unknown index="1920" dependencies=""/>
-      <Unknown index="1921" dependencies=""/>
-      <Unknown index="1922" dependencies=""/>
-      <Unknown index="1923" dependencies=""/>
-      <Unknown index="1924" dependencies=""/>
-      <Unknown index="1925" dependencies=""/>
-      <Unknown index="1926" dependencies=""/>
-      <Unknown index="1927" dependencies=""/>
-      <Unknown index="1928" dependencies=""/>
-      <Unknown index="1929" dependencies=""/>
-      <Unknown index="1930" dependencies=""/>
-      <Unknown index="1931" dependencies=""/>
-      <Unknown index="1932" dependencies=""/>
-      <Unknown index="1933" dependencies=""/>
-      <Unknown index="1934" dependencies=""/>
-      <Unknown index="1935" dependencies=""/>
-      <Unknown index="1936" dependencies=""/>
-      <Unknown index="1937" dependencies=""/>
-      <Unknown index="1938" dependencies=""/>
-      <Unknown index="1939" dependencies=""/>
-      <Unknown index="1940" dependencies=""/>
-      <Unknown index="1941" dependencies=""/>
-      <Unknown index="1942" dependencies=""/>
-      <Unknown index="1943" dependencies=""/>
-      <Unknown index="1944" dependencies=""/>
-      <Unknown index="1945" dependencies=""/>
-      <Unknown index="1946" dependencies=""/>
-      <Unknown index="1947" dependencies=""/>
-      <Unknown index="1948" dependencies=""/>
-      <Unknown index="1949" dependencies=""/>
-      <Unknown index="1950" dependencies=""/>
-      <Unknown index="1951" dependencies=""/>
-      <Unknown index="1952" dependencies=""/>
-      <Unknown index="1953" dependencies=""/>
-      <Unknown index="1954" dependencies=""/>
-      <Unknown index="1955" dependencies=""/>
-      <Unknown index="1956" dependencies=""/>
-      <Unknown index="1957" dependencies=""/>
-      <Unknown index="1958" dependencies=""/>
-      <Unknown index="1959" dependencies=""/>
-      <Unknown index="1960" dependencies=""/>
-      <Unknown index="1961" dependencies=""/>
-      <Unknown index="1962" dependencies=""/>
-      <Unknown index="1963" dependencies=""/>
-      <Unknown index="1964" dependencies=""/>
-      <Unknown index="1965" dependencies=""/>
-      <Unknown index="1966" dependencies=""/>
-      <Unknown index="1967" dependencies=""/>
-      <Unknown index="1968" dependencies=""/>
-      <Unknown index="1969" dependencies=""/>
-      <Unknown index="1970" dependencies=""/>
-      <Unknown index="1971" dependencies=""/>
-      <Unknown index="1972" dependencies=""/>
-      <Unknown index="1973" dependencies=""/>
-      <Unknown index="1974" dependencies=""/>
-      <Unknown index="1975" dependencies=""/>
-      <Unknown index="1976" dependencies=""/>
-      <Unknown index="1977" dependencies=""/>
-      <Unknown index="1978" dependencies=""/>
-      <Unknown index="1979" dependencies=""/>
-      <Unknown index="1980" dependencies=""/>
-      <Unknown index="1981" dependencies=""/>
-      <Unknown index="1982" dependencies=""/>
-      <Unknown index="1983" dependencies=""/>
-      <Unknown index="1984" dependencies=""/>
-      <Unknown index="1985" dependencies=""/>
-      <Unknown index="1986" dependencies=""/>
-      <Unknown index="1987" dependencies=""/>
-      <Unknown index="1988" dependencies=""/>
-      <Unknown index="1989" dependencies=""/>
-      <Unknown index="1990" dependencies=""/>
-      <Unknown index="1991" dependencies=""/>
-      <Unknown index="1992" dependencies=""/>
-      <Unknown index="1993" dependencies=""/>
-      <Unknown index="1994" dependencies=""/>
-      <Unknown index="1995" dependencies=""/>
-      <Unknown index="1996" dependencies=""/>
-      <Unknown index="1997" dependencies=""/>
-      <Unknown index="1998" dependencies=""/>
-      <Unknown index="1999" dependencies=""/>
-      <Unknown index="2000" dependencies=""/>
-      <Unknown index="2001" dependencies=""/>
-      <Unknown index="2002" dependencies=""/>
-      <Unknown index="2003" dependencies=""/>
-      <Unknown index="2004" dependencies=""/>
-      <Unknown index="2005" dependencies=""/>
-      <Unknown index="2006" dependencies=""/>
-      <Unknown index="2007" dependencies=""/>
-      <Unknown index="2008" dependencies=""/>
-      <Unknown index="2009" dependencies=""/>
-      <Unknown index="2010" dependencies=""/>
-      <Unknown index="2011" dependencies=""/>
-      <Unknown index="2012" dependencies=""/>
-      <Unknown index="2013" dependencies=""/>
-      <Unknown index="2014" dependencies=""/>
-      <Unknown index="2015" dependencies=""/>
-      <Unknown index="2016" dependencies=""/>
-      <Unknown index="2017" dependencies=""/>
-      <Unknown index="2018" dependencies=""/>
-      <Unknown index="2019" dependencies=""/>
-      <Unknown index="2020" dependencies=""/>
-      <Unknown index="2021" dependencies=""/>
-      <Unknown index="2022" dependencies=""/>
-      <Unknown index="2023" dependencies=""/>
-      <Unknown index="2024" dependencies=""/>
-      <Unknown index="2025" dependencies=""/>
-      <Unknown index="2026" dependencies=""/>
-      <Unknown index="2027" dependencies=""/>
-      <Unknown index="2028" dependencies=""/>
-      <Unknown index="2029" dependencies=""/>
-      <Unknown index="2030" dependencies=""/>
-      <Unknown index="2031" dependencies=""/>
-      <Unknown index="2032" dependencies=""/>
-      <Unknown index="2033" dependencies=""/>
-      <Unknown index="2034" dependencies=""/>
-      <Unknown index="2035" dependencies=""/>
-      <Unknown index="2036" dependencies=""/>
-      <Unknown index="2037" dependencies=""/>
-      <Unknown index="2038" dependencies=""/>
-      <Unknown index="2039" dependencies=""/>
-      <Unknown index="2040" dependencies=""/>
-      <Unknown index="2041" dependencies=""/>
-      <Unknown index="2042" dependencies=""/>
-      <Unknown index="2043" dependencies=""/>
-      <Unknown index="2044" dependencies=""/>
-      <Unknown index="2045" dependencies=""/>
-      <Unknown index="2046" dependencies=""/>
-      <Unknown index="2047" dependencies=""/>
-      <Unknown index="2048" dependencies=""/>
-      <Unknown index="2049" dependencies=""/>
-      <Unknown index="2050" dependencies=""/>
-      <Unknown index="2051" dependencies=""/>
-      <Unknown index="2052" dependencies=""/>
-      <Unknown index="2053" dependencies=""/>
-      <Unknown index="2054" dependencies=""/>
-      <Unknown index="2055" dependencies=""/>
-      <Unknown index="2056" dependencies=""/>
-      <Unknown index="2057" dependencies=""/>
-      <Unknown index="2058" dependencies=""/>
-      <Unknown index="2059" dependencies=""/>
-      <Unknown index="2060" dependencies=""/>
-      <Unknown index="2061" dependencies=""/>
-      <Unknown index="2062" dependencies=""/>
-      <Unknown index="2063" dependencies=""/>
-      <Unknown index="2064" dependencies=""/>
-      <Unknown index="2065" dependencies=""/>
-      <Unknown index="2066" dependencies=""/>
-      <Unknown index="2067" dependencies=""/>
-      <Unknown index="2068" dependencies=""/>
-      <Unknown index="2069" dependencies=""/>
-      <Unknown index="2070" dependencies=""/>
-      <Unknown index="2071" dependencies=""/>
-      <Unknown index="2072" dependencies=""/>
-      <Unknown index="2073" dependencies=""/>
-      <Unknown index="2074" dependencies=""/>
-      <Unknown index="2075" dependencies=""/>
-      <Unknown index="2076" dependencies=""/>
-      <Unknown index="2077" dependencies=""/>
-      <Unknown index="2078" dependencies=""/>
-      <Unknown index="2079" dependencies=""/>
-      <Unknown index="2080" dependencies=""/>
-      <Unknown index="2081" dependencies=""/>
-      <Unknown index="2082" dependencies=""/>
-      <Unknown index="2083" dependencies=""/>
-      <Unknown index="2084" dependencies=""/>
-      <Unknown index="2085" dependencies=""/>
-      <Unknown index="2086" dependencies=""/>
-      <Unknown index="2087" dependencies=""/>
-      <Unknown index="2088" dependencies=""/>
-      <Unknown index="2089" dependencies=""/>
-      <Unknown index="2090" dependencies=""/>
-      <Unknown index="2091" dependencies=""/>
-      <Unknown index="2092" dependencies=""/>
-      <Unknown index="2093" dependencies=""/>
-      <Unknown index="2094" dependencies=""/>
-      <Unknown index="2095" dependencies=""/>
-      <Unknown index="2096" dependencies=""/>
-      <Unknown index="2097" dependencies=""/>
-      <Unknown index="2098" dependencies=""/>
-      <Unknown index="2099" dependencies=""/>
-      <Unknown index="2100" dependencies=""/>
-      <Unknown index="2101" dependencies=""/>
-      <Unknown index="2102" dependencies=""/>
-      <Unknown index="2103" dependencies=""/>
-      <Unknown index="2104" dependencies=""/>
-      <Unknown index="2105" dependencies=""/>
-      <Unknown index="2106" dependencies=""/>
-      <Unknown index="2107" dependencies=""/>
-      <Unknown index="2108" dependencies=""/>
-      <Unknown index="2109" dependencies=""/>
-      <Unknown index="2110" dependencies=""/>
-      <Unknown index="2111" dependencies=""/>
-      <Unknown index="2112" dependencies=""/>
-      <Unknown index="2113" dependencies=""/>
-      <Unknown index="2114" dependencies=""/>
-      <Unknown index="2115" dependencies=""/>
-      <Unknown index="2116" dependencies=""/>
-      <Unknown index="2117" dependencies=""/>
-      <Unknown index="2118" dependencies=""/>
-      <Unknown index="2119" dependencies=""/>
-      <Unknown index="2120" dependencies=""/>
-      <Unknown index="2121" dependencies=""/>
-      <Unknown index="2122" dependencies=""/>
-      <Unknown index="2123" dependencies=""/>
-      <Unknown index="2124" dependencies=""/>
-      <Unknown index="2125" dependencies=""/>
-      <Unknown index="2126" dependencies=""/>
-      <Unknown index="2127" dependencies=""/>
-      <Unknown index="2128" dependencies=""/>
-      <Unknown index="2129" dependencies=""/>
-      <Unknown index="2130" dependencies=""/>
-      <Unknown index="2131" dependencies=""/>
-      <Unknown index="2132" dependencies=""/>
-      <Unknown index="2133" dependencies=""/>
-      <Unknown index="2134" dependencies=""/>
-      <Unknown index="2135" dependencies=""/>
-      <Unknown index="2136" dependencies=""/>
-      <Unknown index="2137" dependencies=""/>
-      <Unknown index="2138" dependencies=""/>
-      <Unknown index="2139" dependencies=""/>
-      <Unknown index="2140" dependencies=""/>
-      <Unknown index="2141" dependencies=""/>
-      <Unknown index="2142" dependencies=""/>
-      <Unknown index="2143" dependencies=""/>
-      <Unknown index="2144" dependencies=""/>
-      <Unknown index="2145" dependencies=""/>
-      <Unknown index="2146" dependencies=""/>
-      <Unknown index="2147" dependencies=""/>
-      <Unknown index="2148" dependencies=""/>
-      <Unknown index="2149" dependencies=""/>
-      <Unknown index="2150" dependencies=""/>
-      <Unknown index="2151" dependencies=""/>
-      <Unknown index="2152" dependencies=""/>
-      <Unknown index="2153" dependencies=""/>
-      <Unknown index="2154" dependencies=""/>
-      <Unknown index="2155" dependencies=""/>
-      <Unknown index="2156" dependencies=""/>
-      <Unknown index="2157" dependencies=""/>
-      <Unknown index="2158" dependencies=""/>
-      <Unknown index="2159" dependencies=""/>
-      <Unknown index="2160" dependencies=""/>
-      <Unknown index="2161" dependencies=""/>
-      <Unknown index="2162" dependencies=""/>
-      <Unknown index="2163" dependencies=""/>
-      <Unknown index="2164" dependencies=""/>
-      <Unknown index="2165" dependencies=""/>
-      <Unknown index="2166" dependencies=""/>
-      <Unknown index="2167" dependencies=""/>
-      <Unknown index="2168" dependencies=""/>
-      <Unknown index="2169" dependencies=""/>
-      <Unknown index="2170" dependencies=""/>
-      <Unknown index="2171" dependencies=""/>
-      <Unknown index="2172" dependencies=""/>
-      <Unknown index="2173" dependencies=""/>
-      <Unknown index="2174" dependencies=""/>
-      <Unknown index="2175" dependencies=""/>
-      <Unknown index="2176" dependencies=""/>
-      <Unknown index="2177" dependencies=""/>
-      <Unknown index="2178" dependencies=""/>
-      <Unknown index="2179" dependencies=""/>
-      <Unknown index="2180" dependencies=""/>
-      <Unknown index="2181" dependencies=""/>
-      <Unknown index="2182" dependencies=""/>
-      <Unknown index="2183" dependencies=""/>
-      <Unknown index="2184" dependencies=""/>
-      <Unknown index="2185" dependencies=""/>
-      <Unknown index="2186" dependencies=""/>
-      <Unknown index="2187" dependencies=""/>
-      <Unknown index="2188" dependencies=""/>
-      <Unknown index="2189" dependencies=""/>
-      <Unknown index="2190" dependencies=""/>
-      <Unknown index="2191" dependencies=""/>
-      <Unknown index="2192" dependencies=""/>
-      <Unknown index="2193" dependencies=""/>
-      <Unknown index="2194" dependencies=""/>
-      <Unknown index="2195" dependencies=""/>
-      <Unknown index="2196" dependencies=""/>
-      <Unknown index="2197" dependencies=""/>
-      <Unknown index="2198" dependencies=""/>
-      <Unknown index="2199" dependencies=""/>
-      <Unknown index="2200" dependencies=""/>
-      <Unknown index="2201" dependencies=""/>
-      <Unknown index="2202" dependencies=""/>
-      <Unknown index="2203" dependencies=""/>
-      <Unknown index="2204" dependencies=""/>
-      <Unknown index="2205" dependencies=""/>
-      <Unknown index="2206" dependencies=""/>
-      <Unknown index="2207" dependencies=""/>
-      <Unknown index="2208" dependencies=""/>
-      <Unknown index="2209" dependencies=""/>
-      <Unknown index="2210" dependencies=""/>
-      <Unknown index="2211" dependencies=""/>
-      <Unknown index="2212" dependencies=""/>
-      <Unknown index="2213" dependencies=""/>
-      <Unknown index="2214" dependencies=""/>
-      <Unknown index="2215" dependencies=""/>
-      <Unknown index="2216" dependencies=""/>
-      <Unknown index="2217" dependencies=""/>
-      <Unknown index="2218" dependencies=""/>
-      <Unknown index="2219" dependencies=""/>
-      <Unknown index="2220" dependencies=""/>
-      <Unknown index="2221" dependencies=""/>
-      <Unknown index="2222" dependencies=""/>
-      <Unknown index="2223" dependencies=""/>
-      <Unknown index="2224" dependencies=""/>
-      <Unknown index="2225" dependencies=""/>
-      <Unknown index="2226" dependencies=""/>
-      <Unknown index="2227" dependencies=""/>
-      <Unknown index="2228" dependencies=""/>
-      <Unknown index="2229" dependencies=""/>
-      <Unknown index="2230" dependencies=""/>
-      <Unknown index="2231" dependencies=""/>
-      <Unknown index="2232" dependencies=""/>
-      <Unknown index="2233" dependencies=""/>
-      <Unknown index="2234" dependencies=""/>
-      <Unknown index="2235" dependencies=""/>
-      <Unknown index="2236" dependencies=""/>
-      <Unknown index="2237" dependencies=""/>
-      <Unknown index="2238" dependencies=""/>
-      <Unknown index="2239" dependencies=""/>
-      <Unknown index="2240" dependencies=""/>
-      <Unknown index="2241" dependencies=""/>
-      <Unknown index="2242" dependencies=""/>
-      <Unknown index="2243" dependencies=""/>
-      <Unknown index="2244" dependencies=""/>
-      <Unknown index="2245" dependencies=""/>
-      <Unknown index="2246" dependencies=""/>
-      <Unknown index="2247" dependencies=""/>
-      <Unknown index="2248" dependencies=""/>
-      <Unknown index="2249" dependencies=""/>
-      <Unknown index="2250" dependencies=""/>
-      <Unknown index="2251" dependencies=""/>
-      <Unknown index="2252" dependencies=""/>
-      <Unknown index="2253" dependencies=""/>
-      <Unknown index="2254" dependencies=""/>
-      <Unknown index="2255" dependencies=""/>
-      <Unknown index="2256" dependencies=""/>
-      <Unknown index="2257" dependencies=""/>
-      <Unknown index="2258" dependencies=""/>
-      <Unknown index="2259" dependencies=""/>
-      <Unknown index="2260" dependencies=""/>
-      <Unknown index="2261" dependencies=""/>
-      <Unknown index="2262" dependencies=""/>
-      <Unknown index="2263" dependencies=""/>
-      <Unknown index="2264" dependencies=""/>
-      <Unknown index="2265" dependencies=""/>
-      <Unknown index="2266" dependencies=""/>
-      <Unknown index="2267" dependencies=""/>
-      <Unknown index="2268" dependencies=""/>
-      <Unknown index="2269" dependencies=""/>
-      <Unknown index="2270" dependencies=""/>
-      <Unknown index="2271" dependencies=""/>
-      <Unknown index="2272" dependencies=""/>
-      <Unknown index="2273" dependencies=""/>
-      <Unknown index="2274" dependencies=""/>
-      <Unknown index="2275" dependencies=""/>
-      <Unknown index="2276" dependencies=""/>
-      <Unknown index="2277" dependencies=""/>
-      <Unknown index="2278" dependencies=""/>
-      <Unknown index="2279" dependencies=""/>
-      <Unknown index="2280" dependencies=""/>
-      <Unknown index="2281" dependencies=""/>
-      <Unknown index="2282" dependencies=""/>
-      <Unknown index="2283" dependencies=""/>
-      <Unknown index="2284" dependencies=""/>
-      <Unknown index="2285" dependencies=""/>
-      <Unknown index="2286" dependencies=""/>
-      <Unknown index="2287" dependencies=""/>
-      <Unknown index="2288" dependencies=""/>
-      <Unknown index="2289" dependencies=""/>
-      <Unknown index="2290" dependencies=""/>
-      <Unknown index="2291" dependencies=""/>
-      <Unknown index="2292" dependencies=""/>
-      <Unknown index="2293" dependencies=""/>
-      <Unknown index="2294" dependencies=""/>
-      <Unknown index="2295" dependencies=""/>
-      <Unknown index="2296" dependencies=""/>
-      <Unknown index="2297" dependencies=""/>
-      <Unknown index="2298" dependencies=""/>
-      <Unknown index="2299" dependencies=""/>
-      <Unknown index="2300" dependencies=""/>
-      <Unknown index="2301" dependencies=""/>
-      <Unknown index="2302" dependencies=""/>
-      <Unknown index="2303" dependencies=""/>
-      <Unknown index="2304" dependencies=""/>
-      <Unknown index="2305" dependencies=""/>
-      <Unknown index="2306" dependencies=""/>
-      <Unknown index="2307" dependencies=""/>
-      <Unknown index="2308" dependencies=""/>
-      <Unknown index="2309" dependencies=""/>
-      <Unknown index="2310" dependencies=""/>
-      <Unknown index="2311" dependencies=""/>
-      <Unknown index="2312" dependencies=""/>
-      <Unknown index="2313" dependencies=""/>
-      <Unknown index="2314" dependencies=""/>
-      <Unknown index="2315" dependencies=""/>
-      <Unknown index="2316" dependencies=""/>
-      <Unknown index="2317" dependencies=""/>
-      <Unknown index="2318" dependencies=""/>
-      <Unknown index="2319" dependencies=""/>
-      <Unknown index="2320" dependencies=""/>
-      <Unknown index="2321" dependencies=""/>
-      <Unknown index="2322" dependencies=""/>
-      <Unknown index="2323" dependencies=""/>
-      <Unknown index="2324" dependencies=""/>
-      <Unknown index="2325" dependencies=""/>
-      <Unknown index="2326" dependencies=""/>
-      <Unknown index="2327" dependencies=""/>
-      <Unknown index="2328" dependencies=""/>
-      <Unknown index="2329" dependencies=""/>
-      <Unknown index="2330" dependencies=""/>
-      <Unknown index="2331" dependencies=""/>
-      <Unknown index="2332" dependencies=""/>
-      <Unknown index="2333" dependencies=""/>
-      <Unknown index="2334" dependencies=""/>
-      <Unknown index="2335" dependencies=""/>
-      <Unknown index="2336" dependencies=""/>
-      <Unknown index="2337" dependencies=""/>
-      <Unknown index="2338" dependencies=""/>
-      <Unknown index="2339" dependencies=""/>
-      <Unknown index="2340" dependencies=""/>
-      <Unknown index="2341" dependencies=""/>
-      <Unknown index="2342" dependencies=""/>
-      <Unknown index="2343" dependencies=""/>
-      <Unknown index="2344" dependencies=""/>
-      <Unknown index="2345" dependencies=""/>
-      <Unknown index="2346" dependencies=""/>
-      <Unknown index="2347" dependencies=""/>
-      <Unknown index="2348" dependencies=""/>
-      <Unknown index="2349" dependencies=""/>
-      <Unknown index="2350" dependencies=""/>
-      <Unknown index="2351" dependencies=""/>
-      <Unknown index="2352" dependencies=""/>
-      <Unknown index="2353" dependencies=""/>
-      <Unknown index="2354" dependencies=""/>
-      <Unknown index="2355" dependencies=""/>
-      <Unknown index="2356" dependencies=""/>
-      <Unknown index="2357" dependencies=""/>
-      <Unknown index="2358" dependencies=""/>
-      <Unknown index="2359" dependencies=""/>
-      <Unknown index="2360" dependencies=""/>
-      <Unknown index="2361" dependencies=""/>
-      <Unknown index="2362" dependencies=""/>
-      <Unknown index="2363" dependencies=""/>
-      <Unknown index="2364" dependencies=""/>
-      <Unknown index="2365" dependencies=""/>
-      <Unknown index="2366" dependencies=""/>
-      <Unknown index="2367" dependencies=""/>
-      <Unknown index="2368" dependencies=""/>
-      <Unknown index="2369" dependencies=""/>
-      <Unknown index="2370" dependencies=""/>
-      <Unknown index="2371" dependencies=""/>
-      <Unknown index="2372" dependencies=""/>
-      <Unknown index="2373" dependencies=""/>
-      <Unknown index="2374" dependencies=""/>
-      <Unknown index="2375" dependencies=""/>
-      <Unknown index="2376" dependencies=""/>
-      <Unknown index="2377" dependencies=""/>
-      <Unknown index="2378" dependencies=""/>
-      <Unknown index="2379" dependencies=""/>
-      <Unknown index="2380" dependencies=""/>
-      <Unknown index="2381" dependencies=""/>
-      <Unknown index="2382" dependencies=""/>
-      <Unknown index="2383" dependencies=""/>
-      <Unknown index="2384" dependencies=""/>
-      <Unknown index="2385" dependencies=""/>
-      <Unknown index="2386" dependencies=""/>
-      <Unknown index="2387" dependencies=""/>
-      <Unknown index="2388" dependencies=""/>
-      <Unknown index="2389" dependencies=""/>
-      <Unknown index="2390" dependencies=""/>
-      <Unknown index="2391" dependencies=""/>
-      <Unknown index="2392" dependencies=""/>
-      <Unknown index="2393" dependencies=""/>
-      <Unknown index="2394" dependencies=""/>
-      <Unknown index="2395" dependencies=""/>
-      <Unknown index="2396" dependencies=""/>
-      <Unknown index="2397" dependencies=""/>
-      <Unknown index="2398" dependencies=""/>
-      <Unknown index="2399" dependencies=""/>
-      <Unknown index="2400" dependencies=""/>
-      <Unknown index="2401" dependencies=""/>
-      <Unknown index="2402" dependencies=""/>
-      <Unknown index="2403" dependencies=""/>
-      <Unknown index="2404" dependencies=""/>
-      <Unknown index="2405" dependencies=""/>
-      <Unknown index="2406" dependencies=""/>
-      <Unknown index="2407" dependencies=""/>
-      <Unknown index="2408" dependencies=""/>
-      <Unknown index="2409" dependencies=""/>
-      <Unknown index="2410" dependencies=""/>
-      <Unknown index="2411" dependencies=""/>
-      <Unknown index="2412" dependencies=""/>
-      <Unknown index="2413" dependencies=""/>
-      <Unknown index="2414" dependencies=""/>
-      <Unknown index="2415" dependencies=""/>
-      <Unknown index="2416" dependencies=""/>
-      <Unknown index="2417" dependencies=""/>
-      <Unknown index="2418" dependencies=""/>
-      <Unknown index="2419" dependencies=""/>
-      <Unknown index="2420" dependencies=""/>
-      <Unknown index="2421" dependencies=""/>
-      <Unknown index="2422" dependencies=""/>
-      <Unknown index="2423" dependencies=""/>
-      <Unknown index="2424" dependencies=""/>
-      <Unknown index="2425" dependencies=""/>
-      <Unknown index="2426" dependencies=""/>
-      <Unknown index="2427" dependencies=""/>
-      <Unknown index="2428" dependencies=""/>
-      <Unknown index="2429" dependencies=""/>
-      <Unknown index="2430" dependencies=""/>
-      <Unknown index="2431" dependencies=""/>
-      <Unknown index="2432" dependencies=""/>
-      <Unknown index="2433" dependencies=""/>
-      <Unknown index="2434" dependencies=""/>
-      <Unknown index="2435" dependencies=""/>
-      <Unknown index="2436" dependencies=""/>
-      <Unknown index="2437" dependencies=""/>
-      <Unknown index="2438" dependencies=""/>
-      <Unknown index="2439" dependencies=""/>
-      <Unknown index="2440" dependencies=""/>
-      <Unknown index="2441" dependencies=""/>
-      <Unknown index="2442" dependencies=""/>
-      <Unknown index="2443" dependencies=""/>
-      <Unknown index="2444" dependencies=""/>
-      <Unknown index="2445" dependencies=""/>
-      <Unknown index="2446" dependencies=""/>
-      <Unknown index="2447" dependencies=""/>
-      <Unknown index="2448" dependencies=""/>
-      <Unknown index="2449" dependencies=""/>
-      <Unknown index="2450" dependencies=""/>
-      <Unknown index="2451" dependencies=""/>
-      <Unknown index="2452" dependencies=""/>
-      <Unknown index="2453" dependencies=""/>
-      <Unknown index="2454" dependencies=""/>
-      <Unknown index="2455" dependencies=""/>
-      <Unknown index="2456" dependencies=""/>
-      <Unknown index="2457" dependencies=""/>
-      <Unknown index="2458" dependencies=""/>
-      <Unknown index="2459" dependencies=""/>
-      <Unknown index="2460" dependencies=""/>
-      <Unknown index="2461" dependencies=""/>
-      <Unknown index="2462" dependencies=""/>
-      <Unknown index="2463" dependencies=""/>
-      <Unknown index="2464" dependencies=""/>
-      <Unknown index="2465" dependencies=""/>
-      <Unknown index="2466" dependencies=""/>
-      <Unknown index="2467" dependencies=""/>
-      <Unknown index="2468" dependencies=""/>
-      <Unknown index="2469" dependencies=""/>
-      <Unknown index="2470" dependencies=""/>
-      <Unknown index="2471" dependencies=""/>
-      <Unknown index="2472" dependencies=""/>
-      <Unknown index="2473" dependencies=""/>
-      <Unknown index="2474" dependencies=""/>
-      <Unknown index="2475" dependencies=""/>
-      <Unknown index="2476" dependencies=""/>
-      <Unknown index="2477" dependencies=""/>
-      <Unknown index="2478" dependencies=""/>
-      <Unknown index="2479" dependencies=""/>
-      <Unknown index="2480" dependencies=""/>
-      <Unknown index="2481" dependencies=""/>
-      <Unknown index="2482" dependencies=""/>
-      <Unknown index="2483" dependencies=""/>
-      <Unknown index="2484" dependencies=""/>
-      <Unknown index="2485" dependencies=""/>
-      <Unknown index="2486" dependencies=""/>
-      <Unknown index="2487" dependencies=""/>
-      <Unknown index="2488" dependencies=""/>
-      <Unknown index="2489" dependencies=""/>
-      <Unknown index="2490" dependencies=""/>
-      <Unknown index="2491" dependencies=""/>
-      <Unknown index="2492" dependencies=""/>
-      <Unknown index="2493" dependencies=""/>
-      <Unknown index="2494" dependencies=""/>
-      <Unknown index="2495" dependencies=""/>
-      <Unknown index="2496" dependencies=""/>
-      <Unknown index="2497" dependencies=""/>
-      <Unknown index="2498" dependencies=""/>
-      <Unknown index="2499" dependencies=""/>
-      <Unknown index="2500" dependencies=""/>
-      <Unknown index="2501" dependencies=""/>
-      <Unknown index="2502" dependencies=""/>
-      <Unknown index="2503" dependencies=""/>
-      <Unknown index="2504" dependencies=""/>
-      <Unknown index="2505" dependencies=""/>
-      <Unknown index="2506" dependencies=""/>
-      <Unknown index="2507" dependencies=""/>
-      <Unknown index="2508" dependencies=""/>
-      <Unknown index="2509" dependencies=""/>
-      <Unknown index="2510" dependencies=""/>
-      <Unknown index="2511" dependencies=""/>
-      <Unknown index="2512" dependencies=""/>
-      <Unknown index="2513" dependencies=""/>
-      <Unknown index="2514" dependencies=""/>
-      <Unknown index="2515" dependencies=""/>
-      <Unknown index="2516" dependencies=""/>
-      <Unknown index="2517" dependencies=""/>
-      <Unknown index="2518" dependencies=""/>
-      <Unknown index="2519" dependencies=""/>
-      <Unknown index="2520" dependencies=""/>
-      <Unknown index="2521" dependencies=""/>
-      <Unknown index="2522" dependencies=""/>
-      <Unknown index="2523" dependencies=""/>
-      <Unknown index="2524" dependencies=""/>
-      <Unknown index="2525" dependencies=""/>
-      <Unknown index="2526" dependencies=""/>
-      <Unknown index="2527" dependencies=""/>
-      <Unknown index="2528" dependencies=""/>
-      <Unknown index="2529" dependencies=""/>
-      <Unknown index="2530" dependencies=""/>
-      <Unknown index="2531" dependencies=""/>
-      <Unknown index="2532" dependencies=""/>
-      <Unknown index="2533" dependencies=""/>
-      <Unknown index="2534" dependencies=""/>
-      <Unknown index="2535" dependencies=""/>
-      <Unknown index="2536" dependencies=""/>
-      <Unknown index="2537" dependencies=""/>
-      <Unknown index="2538" dependencies=""/>
-      <Unknown index="2539" dependencies=""/>
-      <Unknown index="2540" dependencies=""/>
-      <Unknown index="2541" dependencies=""/>
-      <Unknown index="2542" dependencies=""/>
-      <Unknown index="2543" dependencies=""/>
-      <Unknown index="2544" dependencies=""/>
-      <Unknown index="2545" dependencies=""/>
-      <Unknown index="2546" dependencies=""/>
-      <Unknown index="2547" dependencies=""/>
-      <Unknown index="2548" dependencies=""/>
-      <Unknown index="2549" dependencies=""/>
-      <Unknown index="2550" dependencies=""/>
-      <Unknown index="2551" dependencies=""/>
-      <Unknown index="2552" dependencies=""/>
-      <Unknown index="2553" dependencies=""/>
-      <Unknown index="2554" dependencies=""/>
-      <Unknown index="2555" dependencies=""/>
-      <Unknown index="2556" dependencies=""/>
-      <Unknown index="2557" dependencies=""/>
-      <Unknown index="2558" dependencies=""/>
-      <Unknown index="2559" dependencies=""/>
-      <Unknown index="2560" dependencies=""/>
-      <Unknown index="2561" dependencies=""/>
-      <Unknown index="2562" dependencies=""/>
-      <Unknown index="2563" dependencies=""/>
-      <Unknown index="2564" dependencies=""/>
-      <Unknown index="2565" dependencies=""/>
-      <Unknown index="2566" dependencies=""/>
-      <Unknown index="2567" dependencies=""/>
-      <Unknown index="2568" dependencies=""/>
-      <Unknown index="2569" dependencies=""/>
-      <Unknown index="2570" dependencies=""/>
-      <Unknown index="2571" dependencies=""/>
-      <Unknown index="2572" dependencies=""/>
-      <Unknown index="2573" dependencies=""/>
-      <Unknown index="2574" dependencies=""/>
-      <Unknown index="2575" dependencies=""/>
-      <Unknown index="2576" dependencies=""/>
-      <Unknown index="2577" dependencies=""/>
-      <Unknown index="2578" dependencies=""/>
-      <Unknown index="2579" dependencies=""/>
-      <Unknown index="2580" dependencies=""/>
-      <Unknown index="2581" dependencies=""/>
-      <Unknown index="2582" dependencies=""/>
-      <Unknown index="2583" dependencies=""/>
-      <Unknown index="2584" dependencies=""/>
-      <Unknown index="2585" dependencies=""/>
-      <Unknown index="2586" dependencies=""/>
-      <Unknown index="2587" dependencies=""/>
-      <Unknown index="2588" dependencies=""/>
-      <Unknown index="2589" dependencies=""/>
-      <Unknown index="2590" dependencies=""/>
-      <Unknown index="2591" dependencies=""/>
-      <Unknown index="2592" dependencies=""/>
-      <Unknown index="2593" dependencies=""/>
-      <Unknown index="2594" dependencies=""/>
-      <Unknown index="2595" dependencies=""/>
-      <Unknown index="2596" dependencies=""/>
-      <Unknown index="2597" dependencies=""/>
-      <Unknown index="2598" dependencies=""/>
-      <Unknown index="2599" dependencies=""/>
-      <Unknown index="2600" dependencies=""/>
-      <Unknown index="2601" dependencies=""/>
-      <Unknown index="2602" dependencies=""/>
-      <Unknown index="2603" dependencies=""/>
-      <Unknown index="2604" dependencies=""/>
-      <Unknown index="2605" dependencies=""/>
-      <Unknown index="2606" dependencies=""/>
-      <Unknown index="2607" dependencies=""/>
-      <Unknown index="2608" dependencies=""/>
-      <Unknown index="2609" dependencies=""/>
-      <Unknown index="2610" dependencies=""/>
-      <Unknown index="2611" dependencies=""/>
-      <Unknown index="2612" dependencies=""/>
-      <Unknown index="2613" dependencies=""/>
-      <Unknown index="2614" dependencies=""/>
-      <Unknown index="2615" dependencies=""/>
-      <Unknown index="2616" dependencies=""/>
-      <Unknown index="2617" dependencies=""/>
-      <Unknown index="2618" dependencies=""/>
-      <Unknown index="2619" dependencies=""/>
-      <Unknown index="2620" dependencies=""/>
-      <Unknown index="2621" dependencies=""/>
-      <Unknown index="2622" dependencies=""/>
-      <Unknown index="2623" dependencies=""/>
-      <Unknown index="2624" dependencies=""/>
-      <Unknown index="2625" dependencies=""/>
-      <Unknown index="2626" dependencies=""/>
-      <Unknown index="2627" dependencies=""/>
-      <Unknown index="2628" dependencies=""/>
-      <Unknown index="2629" dependencies=""/>
-      <Unknown index="2630" dependencies=""/>
-      <Unknown index="2631" dependencies=""/>
-      <Unknown index="2632" dependencies=""/>
-      <Unknown index="2633" dependencies=""/>
-      <Unknown index="2634" dependencies=""/>
-      <Unknown index="2635" dependencies=""/>
-      <Unknown index="2636" dependencies=""/>
-      <Unknown index="2637" dependencies=""/>
-      <Unknown index="2638" dependencies=""/>
-      <Unknown index="2639" dependencies=""/>
-      <Unknown index="2640" dependencies=""/>
-      <Unknown index="2641" dependencies=""/>
-      <Unknown index="2642" dependencies=""/>
-      <Unknown index="2643" dependencies=""/>
-      <Unknown index="2644" dependencies=""/>
-      <Unknown index="2645" dependencies=""/>
-      <Unknown index="2646" dependencies=""/>
-      <Unknown index="2647" dependencies=""/>
-      <Unknown index="2648" dependencies=""/>
-      <Unknown index="2649" dependencies=""/>
-      <Unknown index="2650" dependencies=""/>
-      <Unknown index="2651" dependencies=""/>
-      <Unknown index="2652" dependencies=""/>
-      <Unknown index="2653" dependencies=""/>
-      <Unknown index="2654" dependencies=""/>
-      <Unknown index="2655" dependencies=""/>
-      <Unknown index="2656" dependencies=""/>
-      <Unknown index="2657" dependencies=""/>
-      <Unknown index="2658" dependencies=""/>
-      <Unknown index="2659" dependencies=""/>
-      <Unknown index="2660" dependencies=""/>
-      <Unknown index="2661" dependencies=""/>
-      <Unknown index="2662" dependencies=""/>
-      <Unknown index="2663" dependencies=""/>
-      <Unknown index="2664" dependencies=""/>
-      <Unknown index="2665" dependencies=""/>
-      <Unknown index="2666" dependencies=""/>
-      <Unknown index="2667" dependencies=""/>
-      <Unknown index="2668" dependencies=""/>
-      <Unknown index="2669" dependencies=""/>
-      <Unknown index="2670" dependencies=""/>
-      <Unknown index="2671" dependencies=""/>
-      <Unknown index="2672" dependencies=""/>
-      <Unknown index="2673" dependencies=""/>
-      <Unknown index="2674" dependencies=""/>
-      <Unknown index="2675" dependencies=""/>
-      <Unknown index="2676" dependencies=""/>
-      <Unknown index="2677" dependencies=""/>
-      <Unknown index="2678" dependencies=""/>
-      <Unknown index="2679" dependencies=""/>
-      <Unknown index="2680" dependencies=""/>
-      <Unknown index="2681" dependencies=""/>
-      <Unknown index="2682" dependencies=""/>
-      <Unknown index="2683" dependencies=""/>
-      <Unknown index="2684" dependencies=""/>
-      <Unknown index="2685" dependencies=""/>
-      <Unknown index="2686" dependencies=""/>
-      <Unknown index="2687" dependencies=""/>
-      <Unknown index="2688" dependencies=""/>
-      <Unknown index="2689" dependencies=""/>
-      <Unknown index="2690" dependencies=""/>
-      <Unknown index="2691" dependencies=""/>
-      <Unknown index="2692" dependencies=""/>
-      <Unknown index="2693" dependencies=""/>
-      <Unknown index="2694" dependencies=""/>
-      <Unknown index="2695" dependencies=""/>
-      <Unknown index="2696" dependencies=""/>
-      <Unknown index="2697" dependencies=""/>
-      <Unknown index="2698" dependencies=""/>
-      <Unknown index="2699" dependencies=""/>
-      <Unknown index="2700" dependencies=""/>
-      <Unknown index="2701" dependencies=""/>
-      <Unknown index="2702" dependencies=""/>
-      <Unknown index="2703" dependencies=""/>
-      <Unknown index="2704" dependencies=""/>
-      <Unknown index="2705" dependencies=""/>
-      <Unknown index="2706" dependencies=""/>
-      <Unknown index="2707" dependencies=""/>
-      <Unknown index="2708" dependencies=""/>
-      <Unknown index="2709" dependencies=""/>
-      <Unknown index="2710" dependencies=""/>
-      <Unknown index="2711" dependencies=""/>
-      <Unknown index="2712" dependencies=""/>
-      <Unknown index="2713" dependencies=""/>
-      <Unknown index="2714" dependencies=""/>
-      <Unknown index="2715" dependencies=""/>
-      <Unknown index="2716" dependencies=""/>
-      <Unknown index="2717" dependencies=""/>
-      <Unknown index="2718" dependencies=""/>
-      <Unknown index="2719" dependencies=""/>
-      <Unknown index="2720" dependencies=""/>
-      <Unknown index="2721" dependencies=""/>
-      <Unknown index="2722" dependencies=""/>
-      <Unknown index="2723" dependencies=""/>
-      <Unknown index="2724" dependencies=""/>
-      <Unknown index="2725" dependencies=""/>
-      <Unknown index="2726" dependencies=""/>
-      <Unknown index="2727" dependencies=""/>
-      <Unknown index="2728" dependencies=""/>
-      <Unknown index="2729" dependencies=""/>
-      <Unknown index="2730" dependencies=""/>
-      <Unknown index="2731" dependencies=""/>
-      <Unknown index="2732" dependencies=""/>
-      <Unknown index="2733" dependencies=""/>
-      <Unknown index="2734" dependencies=""/>
-      <Unknown index="2735" dependencies=""/>
-      <Unknown index="2736" dependencies=""/>
-      <Unknown index="2737" dependencies=""/>
-      <Unknown index="2738" dependencies=""/>
-      <Unknown index="2739" dependencies=""/>
-      <Unknown index="2740" dependencies=""/>
-      <Unknown index="2741" dependencies=""/>
-      <Unknown index="2742" dependencies=""/>
-      <Unknown index="2743" dependencies=""/>
-      <Unknown index="2744" dependencies=""/>
-      <Unknown index="2745" dependencies=""/>
-      <Unknown index="2746" dependencies=""/>
-      <Unknown index="2747" dependencies=""/>
-      <Unknown index="2748" dependencies=""/>
-      <Unknown index="2749" dependencies=""/>
-      <Unknown index="2750" dependencies=""/>
-      <Unknown index="2751" dependencies=""/>
-      <Unknown index="2752" dependencies=""/>
-      <Unknown index="2753" dependencies=""/>
-      <Unknown index="2754" dependencies=""/>
-      <Unknown index="2755" dependencies=""/>
-      <Unknown index="2756" dependencies=""/>
-      <Unknown index="2757" dependencies=""/>
-      <Unknown index="2758" dependencies=""/>
-      <Unknown index="2759" dependencies=""/>
-      <Unknown index="2760" dependencies=""/>
-      <Unknown index="2761" dependencies=""/>
-      <Unknown index="2762" dependencies=""/>
-      <Unknown index="2763" dependencies=""/>
-      <Unknown index="2764" dependencies=""/>
-      <Unknown index="2765" dependencies=""/>
-      <Unknown index="2766" dependencies=""/>
-      <Unknown index="2767" dependencies=""/>
-      <Unknown index="2768" dependencies=""/>
-      <Unknown index="2769" dependencies=""/>
-      <Unknown index="2770" dependencies=""/>
-      <Unknown index="2771" dependencies=""/>
-      <Unknown index="2772" dependencies=""/>
-      <Unknown index="2773" dependencies=""/>
-      <Unknown index="2774" dependencies=""/>
-      <Unknown index="2775" dependencies=""/>
-      <Unknown index="2776" dependencies=""/>
-      <Unknown index="2777" dependencies=""/>
-      <Unknown index="2778" dependencies=""/>
-      <Unknown index="2779" dependencies=""/>
-      <Unknown index="2780" dependencies=""/>
-      <Unknown index="2781" dependencies=""/>
-      <Unknown index="2782" dependencies=""/>
-      <Unknown index="2783" dependencies=""/>
-      <Unknown index="2784" dependencies=""/>
-      <Unknown index="2785" dependencies=""/>
-      <Unknown index="2786" dependencies=""/>
-      <Unknown index="2787" dependencies=""/>
-      <Unknown index="2788" dependencies=""/>
-      <Unknown index="2789" dependencies=""/>
-      <Unknown index="2790" dependencies=""/>
-      <Unknown index="2791" dependencies=""/>
-      <Unknown index="2792" dependencies=""/>
-      <Unknown index="2793" dependencies=""/>
-      <Unknown index="2794" dependencies=""/>
-      <Unknown index="2795" dependencies=""/>
-      <Unknown index="2796" dependencies=""/>
-      <Unknown index="2797" dependencies=""/>
-      <Unknown index="2798" dependencies=""/>
-      <Unknown index="2799" dependencies=""/>
-      <Unknown index="2800" dependencies=""/>
-      <Unknown index="2801" dependencies=""/>
-      <Unknown index="2802" dependencies=""/>
-      <Unknown index="2803" dependencies=""/>
-      <Unknown index="2804" dependencies=""/>
-      <Unknown index="2805" dependencies=""/>
-      <Unknown index="2806" dependencies=""/>
-      <Unknown index="2807" dependencies=""/>
-      <Unknown index="2808" dependencies=""/>
-      <Unknown index="2809" dependencies=""/>
-      <Unknown index="2810" dependencies=""/>
-      <Unknown index="2811" dependencies=""/>
-      <Unknown index="2812" dependencies=""/>
-      <Unknown index="2813" dependencies=""/>
-      <Unknown index="2814" dependencies=""/>
-      <Unknown index="2815" dependencies=""/>
-      <Unknown index="2816" dependencies=""/>
-      <Unknown index="2817" dependencies=""/>
-      <Unknown index="2818" dependencies=""/>
-      <Unknown index="2819" dependencies=""/>
-      <Unknown index="2820" dependencies=""/>
-      <Unknown index="2821" dependencies=""/>
-      <Unknown index="2822" dependencies=""/>
-      <Unknown index="2823" dependencies=""/>
-      <Unknown index="2824" dependencies=""/>
-      <Unknown index="2825" dependencies=""/>
-      <Unknown index="2826" dependencies=""/>
-      <Unknown index="2827" dependencies=""/>
-      <Unknown index="2828" dependencies=""/>
-      <Unknown index="2829" dependencies=""/>
-      <Unknown index="2830" dependencies=""/>
-      <Unknown index="2831" dependencies=""/>
-      <Unknown index="2832" dependencies=""/>
-      <Unknown index="2833" dependencies=""/>
-      <Unknown index="2834" dependencies=""/>
-      <Unknown index="2835" dependencies=""/>
-      <Unknown index="2836" dependencies=""/>
-      <Unknown index="2837" dependencies=""/>
-      <Unknown index="2838" dependencies=""/>
-      <Unknown index="2839" dependencies=""/>
-      <Unknown index="2840" dependencies=""/>
-      <Unknown index="2841" dependencies=""/>
-      <Unknown index="2842" dependencies=""/>
-      <Unknown index="2843" dependencies=""/>
-      <Unknown index="2844" dependencies=""/>
-      <Unknown index="2845" dependencies=""/>
-      <Unknown index="2846" dependencies=""/>
-      <Unknown index="2847" dependencies=""/>
-      <Unknown index="2848" dependencies=""/>
-      <Unknown index="2849" dependencies=""/>
-      <Unknown index="2850" dependencies=""/>
-      <Unknown index="2851" dependencies=""/>
-      <Unknown index="2852" dependencies=""/>
-      <Unknown index="2853" dependencies=""/>
-      <Unknown index="2854" dependencies=""/>
-      <Unknown index="2855" dependencies=""/>
-      <Unknown index="2856" dependencies=""/>
-      <Unknown index="2857" dependencies=""/>
-      <Unknown index="2858" dependencies=""/>
-      <Unknown index="2859" dependencies=""/>
-      <Unknown index="2860" dependencies=""/>
-      <Unknown index="2861" dependencies=""/>
-      <Unknown index="2862" dependencies=""/>
-      <Unknown index="2863" dependencies=""/>
-      <Unknown index="2864" dependencies=""/>
-      <Unknown index="2865" dependencies=""/>
-      <Unknown index="2866" dependencies=""/>
-      <Unknown index="2867" dependencies=""/>
-      <Unknown index="2868" dependencies=""/>
-      <Unknown index="2869" dependencies=""/>
-      <Unknown index="2870" dependencies=""/>
-      <Unknown index="2871" dependencies=""/>
-      <Unknown index="2872" dependencies=""/>
-      <Unknown index="2873" dependencies=""/>
-      <Unknown index="2874" dependencies=""/>
-      <Unknown index="2875" dependencies=""/>
-      <Unknown index="2876" dependencies=""/>
-      <Unknown index="2877" dependencies=""/>
-      <Unknown index="2878" dependencies=""/>
-      <Unknown index="2879" dependencies=""/>
-      <Unknown index="2880" dependencies=""/>
-      <Unknown index="2881" dependencies=""/>
-      <Unknown index="2882" dependencies=""/>
-      <Unknown index="2883" dependencies=""/>
-      <Unknown index="2884" dependencies=""/>
-      <Unknown index="2885" dependencies=""/>
-      <Unknown index="2886" dependencies=""/>
-      <Unknown index="2887" dependencies=""/>
-      <Unknown index="2888" dependencies=""/>
-      <Unknown index="2889" dependencies=""/>
-      <Unknown index="2890" dependencies=""/>
-      <Unknown index="2891" dependencies=""/>
-      <Unknown index="2892" dependencies=""/>
-      <Unknown index="2893" dependencies=""/>
-      <Unknown index="2894" dependencies=""/>
-      <Unknown index="2895" dependencies=""/>
-      <Unknown index="2896" dependencies=""/>
-      <Unknown index="2897" dependencies=""/>
-      <Unknown index="2898" dependencies=""/>
-      <Unknown index="2899" dependencies=""/>
-      <Unknown index="2900" dependencies=""/>
-      <Unknown index="2901" dependencies=""/>
-      <Unknown index="2902" dependencies=""/>
-      <Unknown index="2903" dependencies=""/>
-      <Unknown index="2904" dependencies=""/>
-      <Unknown index="2905" dependencies=""/>
-      <Unknown index="2906" dependencies=""/>
-      <Unknown index="2907" dependencies=""/>
-      <Unknown index="2908" dependencies=""/>
-      <Unknown index="2909" dependencies=""/>
-      <Unknown index="2910" dependencies=""/>
-      <Unknown index="2911" dependencies=""/>
-      <Unknown index="2912" dependencies=""/>
-      <Unknown index="2913" dependencies=""/>
-      <Unknown index="2914" dependencies=""/>
-      <Unknown index="2915" dependencies=""/>
-      <Unknown index="2916" dependencies=""/>
-      <Unknown index="2917" dependencies=""/>
-      <Unknown index="2918" dependencies=""/>
-      <Unknown index="2919" dependencies=""/>
-      <Unknown index="2920" dependencies=""/>
-      <Unknown index="2921" dependencies=""/>
-      <Unknown index="2922" dependencies=""/>
-      <Unknown index="2923" dependencies=""/>
-      <Unknown index="2924" dependencies=""/>
-      <Unknown index="2925" dependencies=""/>
-      <Unknown index="2926" dependencies=""/>
-      <Unknown index="2927" dependencies=""/>
-      <Unknown index="2928" dependencies=""/>
-      <Unknown index="2929" dependencies=""/>
-      <Unknown index="2930" dependencies=""/>
-      <Unknown index="2931" dependencies=""/>
-      <Unknown index="2932" dependencies=""/>
-      <Unknown index="2933" dependencies=""/>
-      <Unknown index="2934" dependencies=""/>
-      <Unknown index="2935" dependencies=""/>
-      <Unknown index="2936" dependencies=""/>
-      <Unknown index="2937" dependencies=""/>
-      <Unknown index="2938" dependencies=""/>
-      <Unknown index="2939" dependencies=""/>
-      <Unknown index="2940" dependencies=""/>
-      <Unknown index="2941" dependencies=""/>
-      <Unknown index="2942" dependencies=""/>
-      <Unknown index="2943" dependencies=""/>
-      <Unknown index="2944" dependencies=""/>
-      <Unknown index="2945" dependencies=""/>
-      <Unknown index="2946" dependencies=""/>
-      <Unknown index="2947" dependencies=""/>
-      <Unknown index="2948" dependencies=""/>
-      <Unknown index="2949" dependencies=""/>
-      <Unknown index="2950" dependencies=""/>
-      <Unknown index="2951" dependencies=""/>
-      <Unknown index="2952" dependencies=""/>
-      <Unknown index="2953" dependencies=""/>
-      <Unknown index="2954" dependencies=""/>
-      <Unknown index="2955" dependencies=""/>
-      <Unknown index="2956" dependencies=""/>
-      <Unknown index="2957" dependencies=""/>
-      <Unknown index="2958" dependencies=""/>
-      <Unknown index="2959" dependencies=""/>
-      <Unknown index="2960" dependencies=""/>
-      <Unknown index="2961" dependencies=""/>
-      <Unknown index="2962" dependencies=""/>
-      <Unknown index="2963" dependencies=""/>
-      <Unknown index="2964" dependencies=""/>
-      <Unknown index="2965" dependencies=""/>
-      <Unknown index="2966" dependencies=""/>
-      <Unknown index="2967" dependencies=""/>
-      <Unknown index="2968" dependencies=""/>
-      <Unknown index="2969" dependencies=""/>
-      <Unknown index="2970" dependencies=""/>
-      <Unknown index="2971" dependencies=""/>
-      <Unknown index="2972" dependencies=""/>
-      <Unknown index="2973" dependencies=""/>
-      <Unknown index="2974" dependencies=""/>
-      <Unknown index="2975" dependencies=""/>
-      <Unknown index="2976" dependencies=""/>
-      <Unknown index="2977" dependencies=""/>
-      <Unknown index="2978" dependencies=""/>
-      <Unknown index="2979" dependencies=""/>
-      <Unknown index="2980" dependencies=""/>
-      <Unknown index="2981" dependencies=""/>
-      <Unknown index="2982" dependencies=""/>
-      <Unknown index="2983" dependencies=""/>
-      <Unknown index="2984" dependencies=""/>
-      <Unknown index="2985" dependencies=""/>
-      <Unknown index="2986" dependencies=""/>
-      <Unknown index="2987" dependencies=""/>
-      <Unknown index="2988" dependencies=""/>
-      <Unknown index="2989" dependencies=""/>
-      <Unknown index="2990" dependencies=""/>
-      <Unknown index="2991" dependencies=""/>
-      <Unknown index="2992" dependencies=""/>
-      <Unknown index="2993" dependencies=""/>
-      <Unknown index="2994" dependencies=""/>
-      <Unknown index="2995" dependencies=""/>
-      <Unknown index="2996" dependencies=""/>
-      <Unknown index="2997" dependencies=""/>
-      <Unknown index="2998" dependencies=""/>
-      <Unknown index="2999" dependencies=""/>
-      <Unknown index="3000" dependencies=""/>
-      <Unknown index="3001" dependencies=""/>
-      <Unknown index="3002" dependencies=""/>
-      <Unknown index="3003" dependencies=""/>
-      <Unknown index="3004" dependencies=""/>
-      <Unknown index="3005" dependencies=""/>
-      <Unknown index="3006" dependencies=""/>
-      <Unknown index="3007" dependencies=""/>
-      <Unknown index="3008" dependencies=""/>
-      <Unknown index="3009" dependencies=""/>
-      <Unknown index="3010" dependencies=""/>
-      <Unknown index="3011" dependencies=""/>
-      <Unknown index="3012" dependencies=""/>
-      <Unknown index="3013" dependencies=""/>
-      <Unknown index="3014" dependencies=""/>
-      <Unknown index="3015" dependencies=""/>
-      <Unknown index="3016" dependencies=""/>
-      <Unknown index="3017" dependencies=""/>
-      <Unknown index="3018" dependencies=""/>
-      <Unknown index="3019" dependencies=""/>
-      <Unknown index="3020" dependencies=""/>
-      <Unknown index="3021" dependencies=""/>
-      <Unknown index="3022" dependencies=""/>
-      <Unknown index="3023" dependencies=""/>
-      <Unknown index="3024" dependencies=""/>
-      <Unknown index="3025" dependencies=""/>
-      <Unknown index="3026" dependencies=""/>
-      <Unknown index="3027" dependencies=""/>
-      <Unknown index="3028" dependencies=""/>
-      <Unknown index="3029" dependencies=""/>
-      <Unknown index="3030" dependencies=""/>
-      <Unknown index="3031" dependencies=""/>
-      <Unknown index="3032" dependencies=""/>
-      <Unknown index="3033" dependencies=""/>
-      <Unknown index="3034" dependencies=""/>
-      <Unknown index="3035" dependencies=""/>
-      <Unknown index="3036" dependencies=""/>
-      <Unknown index="3037" dependencies=""/>
-      <Unknown index="3038" dependencies=""/>
-      <Unknown index="3039" dependencies=""/>
-      <Unknown index="3040" dependencies=""/>
-      <Unknown index="3041" dependencies=""/>
-      <Unknown index="3042" dependencies=""/>
-      <Unknown index="3043" dependencies=""/>
-      <Unknown index="3044" dependencies=""/>
-      <Unknown index="3045" dependencies=""/>
-      <Unknown index="3046" dependencies=""/>
-      <Unknown index="3047" dependencies=""/>
-      <Unknown index="3048" dependencies=""/>
-      <Unknown index="3049" dependencies=""/>
-      <Unknown index="3050" dependencies=""/>
-      <Unknown index="3051" dependencies=""/>
-      <Unknown index="3052" dependencies=""/>
-      <Unknown index="3053" dependencies=""/>
-      <Unknown index="3054" dependencies=""/>
-      <Unknown index="3055" dependencies=""/>
-      <Unknown index="3056" dependencies=""/>
-      <Unknown index="3057" dependencies=""/>
-      <Unknown index="3058" dependencies=""/>
-      <Unknown index="3059" dependencies=""/>
-      <Unknown index="3060" dependencies=""/>
-      <Unknown index="3061" dependencies=""/>
-      <Unknown index="3062" dependencies=""/>
-      <Unknown index="3063" dependencies=""/>
-      <Unknown index="3064" dependencies=""/>
-      <Unknown index="3065" dependencies=""/>
-      <Unknown index="3066" dependencies=""/>
-      <Unknown index="3067" dependencies=""/>
-      <Unknown index="3068" dependencies=""/>
-      <Unknown index="3069" dependencies=""/>
-      <Unknown index="3070" dependencies=""/>
-      <Unknown index="3071" dependencies=""/>
-      <Unknown index="3072" dependencies=""/>
-      <Unknown index="3073" dependencies=""/>
-      <Unknown index="3074" dependencies=""/>
-      <Unknown index="3075" dependencies=""/>
-      <Unknown index="3076" dependencies=""/>
-      <Unknown index="3077" dependencies=""/>
-      <Unknown index="3078" dependencies=""/>
-      <Unknown index="3079" dependencies=""/>
-      <Unknown index="3080" dependencies=""/>
-      <Unknown index="3081" dependencies=""/>
-      <Unknown index="3082" dependencies=""/>
-      <Unknown index="3083" dependencies=""/>
-      <Unknown index="3084" dependencies=""/>
-      <Unknown index="3085" dependencies=""/>
-      <Unknown index="3086" dependencies=""/>
-      <Unknown index="3087" dependencies=""/>
-      <Unknown index="3088" dependencies=""/>
-      <Unknown index="3089" dependencies=""/>
-      <Unknown index="3090" dependencies=""/>
-      <Unknown index="3091" dependencies=""/>
-      <Unknown index="3092" dependencies=""/>
-      <Unknown index="3093" dependencies=""/>
-      <Unknown index="3094" dependencies=""/>
-      <Unknown index="3095" dependencies=""/>
-      <Unknown index="3096" dependencies=""/>
-      <Unknown index="3097" dependencies=""/>
-      <Unknown index="3098" dependencies=""/>
-      <Unknown index="3099" dependencies=""/>
-      <Unknown index="3100" dependencies=""/>
-      <Unknown index="3101" dependencies=""/>
-      <Unknown index="3102" dependencies=""/>
-      <Unknown index="3103" dependencies=""/>
-      <Unknown index="3104" dependencies=""/>
-      <Unknown index="3105" dependencies=""/>
-      <Unknown index="3106" dependencies=""/>
-      <Unknown index="3107" dependencies=""/>
-      <Unknown index="3108" dependencies=""/>
-      <Unknown index="3109" dependencies=""/>
-      <Unknown index="3110" dependencies=""/>
-      <Unknown index="3111" dependencies=""/>
-      <Unknown index="3112" dependencies=""/>
-      <Unknown index="3113" dependencies=""/>
-      <Unknown index="3114" dependencies=""/>
-      <Unknown index="3115" dependencies=""/>
-      <Unknown index="3116" dependencies=""/>
-      <Unknown index="3117" dependencies=""/>
-      <Unknown index="3118" dependencies=""/>
-      <Unknown index="3119" dependencies=""/>
-      <Unknown index="3120" dependencies=""/>
-      <Unknown index="3121" dependencies=""/>
-      <Unknown index="3122" dependencies=""/>
-      <Unknown index="3123" dependencies=""/>
-      <Unknown index="3124" dependencies=""/>
-      <Unknown index="3125" dependencies=""/>
-      <Unknown index="3126" dependencies=""/>
-      <Unknown index="3127" dependencies=""/>
-      <Unknown index="3128" dependencies=""/>
-      <Unknown index="3129" dependencies=""/>
-      <Unknown index="3130" dependencies=""/>
-      <Unknown index="3131" dependencies=""/>
-      <Unknown index="3132" dependencies=""/>
-      <Unknown index="3133" dependencies=""/>
-      <Unknown index="3134" dependencies=""/>
-      <Unknown index="3135" dependencies=""/>
-      <Unknown index="3136" dependencies=""/>
-      <Unknown index="3137" dependencies=""/>
-      <Unknown index="3138" dependencies=""/>
-      <Unknown index="3139" dependencies=""/>
-      <Unknown index="3140" dependencies=""/>
-      <Unknown index="3141" dependencies=""/>
-      <Unknown index="3142" dependencies=""/>
-      <Unknown index="3143" dependencies=""/>
-      <Unknown index="3144" dependencies=""/>
-      <Unknown index="3145" dependencies=""/>
-      <Unknown index="3146" dependencies=""/>
-      <Unknown index="3147" dependencies=""/>
-      <Unknown index="3148" dependencies=""/>
-      <Unknown index="3149" dependencies=""/>
-      <Unknown index="3150" dependencies=""/>
-      <Unknown index="3151" dependencies=""/>
-      <Unknown index="3152" dependencies=""/>
-      <Unknown index="3153" dependencies=""/>
-      <Unknown index="3154" dependencies=""/>
-      <Unknown index="3155" dependencies=""/>
-      <Unknown index="3156" dependencies=""/>
-      <Unknown index="3157" dependencies=""/>
-      <Unknown index="3158" dependencies=""/>
-      <Unknown index="3159" dependencies=""/>
-      <Unknown index="3160" dependencies=""/>
-      <Unknown index="3161" dependencies=""/>
-      <Unknown index="3162" dependencies=""/>
-      <Unknown index="3163" dependencies=""/>
-      <Unknown index="3164" dependencies=""/>
-      <Unknown index="3165" dependencies=""/>
-      <Unknown index="3166" dependencies=""/>
-      <Unknown index="3167" dependencies=""/>
-      <Unknown index="3168" dependencies=""/>
-      <Unknown index="3169" dependencies=""/>
-      <Unknown index="3170" dependencies=""/>
-      <Unknown index="3171" dependencies=""/>
-      <Unknown index="3172" dependencies=""/>
-      <Unknown index="3173" dependencies=""/>
-      <Unknown index="3174" dependencies=""/>
-      <Unknown index="3175" dependencies=""/>
-      <Unknown index="3176" dependencies=""/>
-      <Unknown index="3177" dependencies=""/>
-      <Unknown index="3178" dependencies=""/>
-      <Unknown index="3179" dependencies=""/>
-      <Unknown index="3180" dependencies=""/>
-      <Unknown index="3181" dependencies=""/>
-      <Unknown index="3182" dependencies=""/>
-      <Unknown index="3183" dependencies=""/>
-      <Unknown index="3184" dependencies=""/>
-      <Unknown index="3185" dependencies=""/>
-      <Unknown index="3186" dependencies=""/>
-      <Unknown index="3187" dependencies=""/>
-      <Unknown index="3188" dependencies=""/>
-      <Unknown index="3189" dependencies=""/>
-      <Unknown index="3190" dependencies=""/>
-      <Unknown index="3191" dependencies=""/>
-      <Unknown index="3192" dependencies=""/>
-      <Unknown index="3193" dependencies=""/>
-      <Unknown index="3194" dependencies=""/>
-      <Unknown index="3195" dependencies=""/>
-      <Unknown index="3196" dependencies=""/>
-      <Unknown index="3197" dependencies=""/>
-      <Unknown index="3198" dependencies=""/>
-      <Unknown index="3199" dependencies=""/>
-      <Unknown index="3200" dependencies=""/>
-      <Unknown index="3201" dependencies=""/>
-      <Unknown index="3202" dependencies=""/>
-      <Unknown index="3203" dependencies=""/>
-      <Unknown index="3204" dependencies=""/>
-      <Unknown index="3205" dependencies=""/>
-      <Unknown index="3206" dependencies=""/>
-      <Unknown index="3207" dependencies=""/>
-      <Unknown index="3208" dependencies=""/>
-      <Unknown index="3209" dependencies=""/>
-      <Unknown index="3210" dependencies=""/>
-      <Unknown index="3211" dependencies=""/>
-      <Unknown index="3212" dependencies=""/>
-      <Unknown index="3213" dependencies=""/>
-      <Unknown index="3214" dependencies=""/>
-      <Unknown index="3215" dependencies=""/>
-      <Unknown index="3216" dependencies=""/>
-      <Unknown index="3217" dependencies=""/>
-      <Unknown index="3218" dependencies=""/>
-      <Unknown index="3219" dependencies=""/>
-      <Unknown index="3220" dependencies=""/>
-      <Unknown index="3221" dependencies=""/>
-      <Unknown index="3222" dependencies=""/>
-      <Unknown index="3223" dependencies=""/>
-      <Unknown index="3224" dependencies=""/>
-      <Unknown index="3225" dependencies=""/>
-      <Unknown index="3226" dependencies=""/>
-      <Unknown index="3227" dependencies=""/>
-      <Unknown index="3228" dependencies=""/>
-      <Unknown index="3229" dependencies=""/>
-      <Unknown index="3230" dependencies=""/>
-      <Unknown index="3231" dependencies=""/>
-      <Unknown index="3232" dependencies=""/>
-      <Unknown index="3233" dependencies=""/>
-      <Unknown index="3234" dependencies=""/>
-      <Unknown index="3235" dependencies=""/>
-      <Unknown index="3236" dependencies=""/>
-      <Unknown index="3237" dependencies=""/>
-      <Unknown index="3238" dependencies=""/>
-      <Unknown index="3239" dependencies=""/>
-      <Unknown index="3240" dependencies=""/>
-      <Unknown index="3241" dependencies=""/>
-      <Unknown index="3242" dependencies=""/>
-      <Unknown index="3243" dependencies=""/>
-      <Unknown index="3244" dependencies=""/>
-      <Unknown index="3245" dependencies=""/>
-      <Unknown index="3246" dependencies=""/>
-      <Unknown index="3247" dependencies=""/>
-      <Unknown index="3248" dependencies=""/>
-      <Unknown index="3249" dependencies=""/>
-      <Unknown index="3250" dependencies=""/>
-      <Unknown index="3251" dependencies=""/>
-      <Unknown index="3252" dependencies=""/>
-      <Unknown index="3253" dependencies=""/>
-      <Unknown index="3254" dependencies=""/>
-      <Unknown index="3255" dependencies=""/>
-      <Unknown index="3256" dependencies=""/>
-      <Unknown index="3257" dependencies=""/>
-      <Unknown index="3258" dependencies=""/>
-      <Unknown index="3259" dependencies=""/>
-      <Unknown index="3260" dependencies=""/>
-      <Unknown index="3261" dependencies=""/>
-      <Unknown index="3262" dependencies=""/>
-      <Unknown index="3263" dependencies=""/>
-      <Unknown index="3264" dependencies=""/>
-      <Unknown index="3265" dependencies=""/>
-      <Unknown index="3266" dependencies=""/>
-      <Unknown index="3267" dependencies=""/>
-      <Unknown index="3268" dependencies=""/>
-      <Unknown index="3269" dependencies=""/>
-      <Unknown index="3270" dependencies=""/>
-      <Unknown index="3271" dependencies=""/>
-      <Unknown index="3272" dependencies=""/>
-      <Unknown index="3273" dependencies=""/>
-      <Unknown index="3274" dependencies=""/>
-      <Unknown index="3275" dependencies=""/>
-      <Unknown index="3276" dependencies=""/>
-      <Unknown index="3277" dependencies=""/>
-      <Unknown index="3278" dependencies=""/>
-      <Unknown index="3279" dependencies=""/>
-      <Unknown index="3280" dependencies=""/>
-      <Unknown index="3281" dependencies=""/>
-      <Unknown index="3282" dependencies=""/>
-      <Unknown index="3283" dependencies=""/>
-      <Unknown index="3284" dependencies=""/>
-      <Unknown index="3285" dependencies=""/>
-      <Unknown index="3286" dependencies=""/>
-      <Unknown index="3287" dependencies=""/>
-      <Unknown index="3288" dependencies=""/>
-      <Unknown index="3289" dependencies=""/>
-      <Unknown index="3290" dependencies=""/>
-      <Unknown index="3291" dependencies=""/>
-      <Unknown index="3292" dependencies=""/>
-      <Unknown index="3293" dependencies=""/>
-      <Unknown index="3294" dependencies=""/>
-      <Unknown index="3295" dependencies=""/>
-      <Unknown index="3296" dependencies=""/>
-      <Unknown index="3297" dependencies=""/>
-      <Unknown index="3298" dependencies=""/>
-      <Unknown index="3299" dependencies=""/>
-      <Unknown index="3300" dependencies=""/>
-      <Unknown index="3301" dependencies=""/>
-      <Unknown index="3302" dependencies=""/>
-      <Unknown index="3303" dependencies=""/>
-      <Unknown index="3304" dependencies=""/>
-      <Unknown index="3305" dependencies=""/>
-      <Unknown index="3306" dependencies=""/>
-      <Unknown index="3307" dependencies=""/>
-      <Unknown index="3308" dependencies=""/>
-      <Unknown index="3309" dependencies=""/>
-      <Unknown index="3310" dependencies=""/>
-      <Unknown index="3311" dependencies=""/>
-      <Unknown index="3312" dependencies=""/>
-      <Unknown index="3313" dependencies=""/>
-      <Unknown index="3314" dependencies=""/>
-      <Unknown index="3315" dependencies=""/>
-      <Unknown index="3316" dependencies=""/>
-      <Unknown index="3317" dependencies=""/>
-      <Unknown index="3318" dependencies=""/>
-      <Unknown index="3319" dependencies=""/>
-      <Unknown index="3320" dependencies=""/>
-      <Unknown index="3321" dependencies=""/>
-      <Unknown index="3322" dependencies=""/>
-      <Unknown index="3323" dependencies=""/>
-      <Unknown index="3324" dependencies=""/>
-      <Unknown index="3325" dependencies=""/>
-      <Unknown index="3326" dependencies=""/>
-      <Unknown index="3327" dependencies=""/>
-      <Unknown index="3328" dependencies=""/>
-      <Unknown index="3329" dependencies=""/>
-      <Unknown index="3330" dependencies=""/>
-      <Unknown index="3331" dependencies=""/>
-      <Unknown index="3332" dependencies=""/>
-      <Unknown index="3333" dependencies=""/>
-      <Unknown index="3334" dependencies=""/>
-      <Unknown index="3335" dependencies=""/>
-      <Unknown index="3336" dependencies=""/>
-      <Unknown index="3337" dependencies=""/>
-      <Unknown index="3338" dependencies=""/>
-      <Unknown index="3339" dependencies=""/>
-      <Unknown index="3340" dependencies=""/>
-      <Unknown index="3341" dependencies=""/>
-      <Unknown index="3342" dependencies=""/>
-      <Unknown index="3343" dependencies=""/>
-      <Unknown index="3344" dependencies=""/>
-      <Unknown index="3345" dependencies=""/>
-      <Unknown index="3346" dependencies=""/>
-      <Unknown index="3347" dependencies=""/>
-      <Unknown index="3348" dependencies=""/>
-      <Unknown index="3349" dependencies=""/>
-      <Unknown index="3350" dependencies=""/>
-      <Unknown index="3351" dependencies=""/>
-      <Unknown index="3352" dependencies=""/>
-      <Unknown index="3353" dependencies=""/>
-      <Unknown index="3354" dependencies=""/>
-      <Unknown index="3355" dependencies=""/>
-      <Unknown index="3356" dependencies=""/>
-      <Unknown index="3357" dependencies=""/>
-      <Unknown index="3358" dependencies=""/>
-      <Unknown index="3359" dependencies=""/>
-      <Unknown index="3360" dependencies=""/>
-      <Unknown index="3361" dependencies=""/>
-      <Unknown index="3362" dependencies=""/>
-      <Unknown index="3363" dependencies=""/>
-      <Unknown index="3364" dependencies=""/>
-      <Unknown index="3365" dependencies=""/>
-      <Unknown index="3366" dependencies=""/>
-      <Unknown index="3367" dependencies=""/>
-      <Unknown index="3368" dependencies=""/>
-      <Unknown index="3369" dependencies=""/>
-      <Unknown index="3370" dependencies=""/>
-      <Unknown index="3371" dependencies=""/>
-      <Unknown index="3372" dependencies=""/>
-      <Unknown index="3373" dependencies=""/>
-      <Unknown index="3374" dependencies=""/>
-      <Unknown index="3375" dependencies=""/>
-      <Unknown index="3376" dependencies=""/>
-      <Unknown index="3377" dependencies=""/>
-      <Unknown index="3378" dependencies=""/>
-      <Unknown index="3379" dependencies=""/>
-      <Unknown index="3380" dependencies=""/>
-      <Unknown index="3381" dependencies=""/>
-      <Unknown index="3382" dependencies=""/>
-      <Unknown index="3383" dependencies=""/>
-      <Unknown index="3384" dependencies=""/>
-      <Unknown index="3385" dependencies=""/>
-      <Unknown index="3386" dependencies=""/>
-      <Unknown index="3387" dependencies=""/>
-      <Unknown index="3388" dependencies=""/>
-      <Unknown index="3389" dependencies=""/>
-      <Unknown index="3390" dependencies=""/>
-      <Unknown index="3391" dependencies=""/>
-      <Unknown index="3392" dependencies=""/>
-      <Unknown index="3393" dependencies=""/>
-      <Unknown index="3394" dependencies=""/>
-      <Unknown index="3395" dependencies=""/>
-      <Unknown index="3396" dependencies=""/>
-      <Unknown index="3397" dependencies=""/>
-      <Unknown index="3398" dependencies=""/>
-      <Unknown index="3399" dependencies=""/>
-      <Unknown index="3400" dependencies=""/>
-      <Unknown index="3401" dependencies=""/>
-      <Unknown index="3402" dependencies=""/>
-      <Unknown index="3403" dependencies=""/>
-      <Unknown index="3404" dependencies=""/>
-      <Unknown index="3405" dependencies=""/>
-      <Unknown index="3406" dependencies=""/>
-      <Unknown index="3407" dependencies=""/>
-      <Unknown index="3408" dependencies=""/>
-      <Unknown index="3409" dependencies=""/>
-      <Unknown index="3410" dependencies=""/>
-      <Unknown index="3411" dependencies=""/>
-      <Unknown index="3412" dependencies=""/>
-      <Unknown index="3413" dependencies=""/>
-      <Unknown index="3414" dependencies=""/>
-      <Unknown index="3415" dependencies=""/>
-      <Unknown index="3416" dependencies=""/>
-      <Unknown index="3417" dependencies=""/>
-      <Unknown index="3418" dependencies=""/>
-      <Unknown index="3419" dependencies=""/>
-      <Unknown index="3420" dependencies=""/>
-      <Unknown index="3421" dependencies=""/>
-      <Unknown index="3422" dependencies=""/>
-      <Unknown index="3423" dependencies=""/>
-      <Unknown index="3424" dependencies=""/>
-      <Unknown index="3425" dependencies=""/>
-      <Unknown index="3426" dependencies=""/>
-      <Unknown index="3427" dependencies=""/>
-      <Unknown index="3428" dependencies=""/>
-      <Unknown index="3429" dependencies=""/>
-      <Unknown index="3430" dependencies=""/>
-      <Unknown index="3431" dependencies=""/>
-      <Unknown index="3432" dependencies=""/>
-      <Unknown index="3433" dependencies=""/>
-      <Unknown index="3434" dependencies=""/>
-      <Unknown index="3435" dependencies=""/>
-      <Unknown index="3436" dependencies=""/>
-      <Unknown index="3437" dependencies=""/>
-      <Unknown index="3438" dependencies=""/>
-      <Unknown index="3439" dependencies=""/>
-      <Unknown index="3440" dependencies=""/>
-      <Unknown index="3441" dependencies=""/>
-      <Unknown index="3442" dependencies=""/>
-      <Unknown index="3443" dependencies=""/>
-      <Unknown index="3444" dependencies=""/>
-      <Unknown index="3445" dependencies=""/>
-      <Unknown index="3446" dependencies=""/>
-      <Unknown index="3447" dependencies=""/>
-      <Unknown index="3448" dependencies=""/>
-      <Unknown index="3449" dependencies=""/>
-      <Unknown index="3450" dependencies=""/>
-      <Unknown index="3451" dependencies=""/>
-      <Unknown index="3452" dependencies=""/>
-      <Unknown index="3453" dependencies=""/>
-      <Unknown index="3454" dependencies=""/>
-      <Unknown index="3455" dependencies=""/>
-      <Unknown index="3456" dependencies=""/>
-      <Unknown index="3457" dependencies=""/>
-      <Unknown index="3458" dependencies=""/>
-      <Unknown index="3459" dependencies=""/>
-      <Unknown index="3460" dependencies=""/>
-      <Unknown index="3461" dependencies=""/>
-      <Unknown index="3462" dependencies=""/>
-      <Unknown index="3463" dependencies=""/>
-      <Unknown index="3464" dependencies=""/>
-      <Unknown index="3465" dependencies=""/>
-      <Unknown index="3466" dependencies=""/>
-      <Unknown index="3467" dependencies=""/>
-      <Unknown index="3468" dependencies=""/>
-      <Unknown index="3469" dependencies=""/>
-      <Unknown index="3470" dependencies=""/>
-      <Unknown index="3471" dependencies=""/>
-      <Unknown index="3472" dependencies=""/>
-      <Unknown index="3473" dependencies=""/>
-      <Unknown index="3474" dependencies=""/>
-      <Unknown index="3475" dependencies=""/>
-      <Unknown index="3476" dependencies=""/>
-      <Unknown index="3477" dependencies=""/>
-      <Unknown index="3478" dependencies=""/>
-      <Unknown index="3479" dependencies=""/>
-      <Unknown index="3480" dependencies=""/>
-      <Unknown index="3481" dependencies=""/>
-      <Unknown index="3482" dependencies=""/>
-      <Unknown index="3483" dependencies=""/>
-      <Unknown index="3484" dependencies=""/>
-      <Unknown index="3485" dependencies=""/>
-      <Unknown index="3486" dependencies=""/>
-      <Unknown index="3487" dependencies=""/>
-      <Unknown index="3488" dependencies=""/>
-      <Unknown index="3489" dependencies=""/>
-      <Unknown index="3490" dependencies=""/>
-      <Unknown index="3491" dependencies=""/>
-      <Unknown index="3492" dependencies=""/>
-      <Unknown index="3493" dependencies=""/>
-      <Unknown index="3494" dependencies=""/>
-      <Unknown index="3495" dependencies=""/>
-      <Unknown index="3496" dependencies=""/>
-      <Unknown index="3497" dependencies=""/>
-      <Unknown index="3498" dependencies=""/>
-      <Unknown index="3499" dependencies=""/>
-      <Unknown index="3500" dependencies=""/>
-      <Unknown index="3501" dependencies=""/>
-      <Unknown index="3502" dependencies=""/>
-      <Unknown index="3503" dependencies=""/>
-      <Unknown index="3504" dependencies=""/>
-      <Unknown index="3505" dependencies=""/>
-      <Unknown index="3506" dependencies=""/>
-      <Unknown index="3507" dependencies=""/>
-      <Unknown index="3508" dependencies=""/>
-      <Unknown index="3509" dependencies=""/>
-      <Unknown index="3510" dependencies=""/>
-      <Unknown index="3511" dependencies=""/>
-      <Unknown index="3512" dependencies=""/>
-      <Unknown index="3513" dependencies=""/>
-      <Unknown index="3514" dependencies=""/>
-      <Unknown index="3515" dependencies=""/>
-      <Unknown index="3516" dependencies=""/>
-      <Unknown index="3517" dependencies=""/>
-      <Unknown index="3518" dependencies=""/>
-      <Unknown index="3519" dependencies=""/>
-      <Unknown index="3520" dependencies=""/>
-      <Unknown index="3521" dependencies=""/>
-      <Unknown index="3522" dependencies=""/>
-      <Unknown index="3523" dependencies=""/>
-      <Unknown index="3524" dependencies=""/>
-      <Unknown index="3525" dependencies=""/>
-      <Unknown index="3526" dependencies=""/>
-      <Unknown index="3527" dependencies=""/>
-      <Unknown index="3528" dependencies=""/>
-      <Unknown index="3529" dependencies=""/>
-      <Unknown index="3530" dependencies=""/>
-      <Unknown index="3531" dependencies=""/>
-      <Unknown index="3532" dependencies=""/>
-      <Unknown index="3533" dependencies=""/>
-      <Unknown index="3534" dependencies=""/>
-      <Unknown index="3535" dependencies=""/>
-      <Unknown index="3536" dependencies=""/>
-      <Unknown index="3537" dependencies=""/>
-      <Unknown index="3538" dependencies=""/>
-      <Unknown index="3539" dependencies=""/>
-      <Unknown index="3540" dependencies=""/>
-      <Unknown index="3541" dependencies=""/>
-      <Unknown index="3542" dependencies=""/>
-      <Unknown index="3543" dependencies=""/>
-      <Unknown index="3544" dependencies=""/>
-      <Unknown index="3545" dependencies=""/>
-      <Unknown index="3546" dependencies=""/>
-      <Unknown index="3547" dependencies=""/>
-      <Unknown index="3548" dependencies=""/>
-      <Unknown index="3549" dependencies=""/>
-      <Unknown index="3550" dependencies=""/>
-      <Unknown index="3551" dependencies=""/>
-      <Unknown index="3552" dependencies=""/>
-      <Unknown index="3553" dependencies=""/>
-      <Unknown index="3554" dependencies=""/>
-      <Unknown index="3555" dependencies=""/>
-      <Unknown index="3556" dependencies=""/>
-      <Unknown index="3557" dependencies=""/>
-      <Unknown index="3558" dependencies=""/>
-      <Unknown index="3559" dependencies=""/>
-      <Unknown index="3560" dependencies=""/>
-      <Unknown index="3561" dependencies=""/>
-      <Unknown index="3562" dependencies=""/>
-      <Unknown index="3563" dependencies=""/>
-      <Unknown index="3564" dependencies=""/>
-      <Unknown index="3565" dependencies=""/>
-      <Unknown index="3566" dependencies=""/>
-      <Unknown index="3567" dependencies=""/>
-      <Unknown index="3568" dependencies=""/>
-      <Unknown index="3569" dependencies=""/>
-      <Unknown index="3570" dependencies=""/>
-      <Unknown index="3571" dependencies=""/>
-      <Unknown index="3572" dependencies=""/>
-      <Unknown index="3573" dependencies=""/>
-      <Unknown index="3574" dependencies=""/>
-      <Unknown index="3575" dependencies=""/>
-      <Unknown index="3576" dependencies=""/>
-      <Unknown index="3577" dependencies=""/>
-      <Unknown index="3578" dependencies=""/>
-      <Unknown index="3579" dependencies=""/>
-      <Unknown index="3580" dependencies=""/>
-      <Unknown index="3581" dependencies=""/>
-      <Unknown index="3582" dependencies=""/>
-      <Unknown index="3583" dependencies=""/>
-      <Unknown index="3584" dependencies=""/>
-      <Unknown index="3585" dependencies=""/>
-      <Unknown index="3586" dependencies=""/>
-      <Unknown index="3587" dependencies=""/>
-      <Unknown index="3588" dependencies=""/>
-      <Unknown index="3589" dependencies=""/>
-      <Unknown index="3590" dependencies=""/>
-      <Unknown index="3591" dependencies=""/>
-      <Unknown index="3592" dependencies=""/>
-      <Unknown index="3593" dependencies=""/>
-      <Unknown index="3594" dependencies=""/>
-      <Unknown index="3595" dependencies=""/>
-      <Unknown index="3596" dependencies=""/>
-      <Unknown index="3597" dependencies=""/>
-      <Unknown index="3598" dependencies=""/>
-      <Unknown index="3599" dependencies=""/>
-      <Unknown index="3600" dependencies=""/>
-      <Unknown index="3601" dependencies=""/>
-      <Unknown index="3602" dependencies=""/>
-      <Unknown index="3603" dependencies=""/>
-      <Unknown index="3604" dependencies=""/>
-      <Unknown index="3605" dependencies=""/>
-      <Unknown index="3606" dependencies=""/>
-      <Unknown index="3607" dependencies=""/>
-      <Unknown index="3608" dependencies=""/>
-      <Unknown index="3609" dependencies=""/>
-      <Unknown index="3610" dependencies=""/>
-      <Unknown index="3611" dependencies=""/>
-      <Unknown index="3612" dependencies=""/>
-      <Unknown index="3613" dependencies=""/>
-      <Unknown index="3614" dependencies=""/>
-      <Unknown index="3615" dependencies=""/>
-      <Unknown index="3616" dependencies=""/>
-      <Unknown index="3617" dependencies=""/>
-      <Unknown index="3618" dependencies=""/>
-      <Unknown index="3619" dependencies=""/>
-      <Unknown index="3620" dependencies=""/>
-      <Unknown index="3621" dependencies=""/>
-      <Unknown index="3622" dependencies=""/>
-      <Unknown index="3623" dependencies=""/>
-      <Unknown index="3624" dependencies=""/>
-      <Unknown index="3625" dependencies=""/>
-      <Unknown index="3626" dependencies=""/>
-      <Unknown index="3627" dependencies=""/>
-      <Unknown index="3628" dependencies=""/>
-      <Unknown index="3629" dependencies=""/>
-      <Unknown index="3630" dependencies=""/>
-      <Unknown index="3631" dependencies=""/>
-      <Unknown index="3632" dependencies=""/>
-      <Unknown index="3633" dependencies=""/>
-      <Unknown index="3634" dependencies=""/>
-      <Unknown index="3635" dependencies=""/>
-      <Unknown index="3636" dependencies=""/>
-      <Unknown index="3637" dependencies=""/>
-      <Unknown index="3638" dependencies=""/>
-      <Unknown index="3639" dependencies=""/>
-      <Unknown index="3640" dependencies=""/>
-      <Unknown index="3641" dependencies=""/>
-      <Unknown index="3642" dependencies=""/>
-      <Unknown index="3643" dependencies=""/>
-      <Unknown index="3644" dependencies=""/>
-      <Unknown index="3645" dependencies=""/>
-      <Unknown index="3646" dependencies=""/>
-      <Unknown index="3647" dependencies=""/>
-      <Unknown index="3648" dependencies=""/>
-      <Unknown index="3649" dependencies=""/>
-      <Unknown index="3650" dependencies=""/>
-      <Unknown index="3651" dependencies=""/>
-      <Unknown index="3652" dependencies=""/>
-      <Unknown index="3653" dependencies=""/>
-      <Unknown index="3654" dependencies=""/>
-      <Unknown index="3655" dependencies=""/>
-      <Unknown index="3656" dependencies=""/>
-      <Unknown index="3657" dependencies=""/>
-      <Unknown index="3658" dependencies=""/>
-      <Unknown index="3659" dependencies=""/>
-      <Unknown index="3660" dependencies=""/>
-      <Unknown index="3661" dependencies=""/>
-      <Unknown index="3662" dependencies=""/>
-      <Unknown index="3663" dependencies=""/>
-      <Unknown index="3664" dependencies=""/>
-      <Unknown index="3665" dependencies=""/>
-      <Unknown index="3666" dependencies=""/>
-      <Unknown index="3667" dependencies=""/>
-      <Unknown index="3668" dependencies=""/>
-      <Unknown index="3669" dependencies=""/>
-      <Unknown index="3670" dependencies=""/>
-      <Unknown index="3671" dependencies=""/>
-      <Unknown index="3672" dependencies=""/>
-      <Unknown index="3673" dependencies=""/>
-      <Unknown index="3674" dependencies=""/>
-      <Unknown index="3675" dependencies=""/>
-      <Unknown index="3676" dependencies=""/>
-      <Unknown index="3677" dependencies=""/>
-      <Unknown index="3678" dependencies=""/>
-      <Unknown index="3679" dependencies=""/>
-      <Unknown index="3680" dependencies=""/>
-      <Unknown index="3681" dependencies=""/>
-      <Unknown index="3682" dependencies=""/>
-      <Unknown index="3683" dependencies=""/>
-      <Unknown index="3684" dependencies=""/>
-      <Unknown index="3685" dependencies=""/>
-      <Unknown index="3686" dependencies=""/>
-      <Unknown index="3687" dependencies=""/>
-      <Unknown index="3688" dependencies=""/>
-      <Unknown index="3689" dependencies=""/>
-      <Unknown index="3690" dependencies=""/>
-      <Unknown index="3691" dependencies=""/>
-      <Unknown index="3692" dependencies=""/>
-      <Unknown index="3693" dependencies=""/>
-      <Unknown index="3694" dependencies=""/>
-      <Unknown index="3695" dependencies=""/>
-      <Unknown index="3696" dependencies=""/>
-      <Unknown index="3697" dependencies=""/>
-      <Unknown index="3698" dependencies=""/>
-      <Unknown index="3699" dependencies=""/>
-      <Unknown index="3700" dependencies=""/>
-      <Unknown index="3701" dependencies=""/>
-      <Unknown index="3702" dependencies=""/>
-      <Unknown index="3703" dependencies=""/>
-      <Unknown index="3704" dependencies=""/>
-      <Unknown index="3705" dependencies=""/>
-      <Unknown index="3706" dependencies=""/>
-      <Unknown index="3707" dependencies=""/>
-      <Unknown index="3708" dependencies=""/>
-      <Unknown index="3709" dependencies=""/>
-      <Unknown index="3710" dependencies=""/>
-      <Unknown index="3711" dependencies=""/>
-      <Unknown index="3712" dependencies=""/>
-      <Unknown index="3713" dependencies=""/>
-      <Unknown index="3714" dependencies=""/>
-      <Unknown index="3715" dependencies=""/>
-      <Unknown index="3716" dependencies=""/>
-      <Unknown index="3717" dependencies=""/>
-      <Unknown index="3718" dependencies=""/>
-      <Unknown index="3719" dependencies=""/>
-      <Unknown index="3720" dependencies=""/>
-      <Unknown index="3721" dependencies=""/>
-      <Unknown index="3722" dependencies=""/>
-      <Unknown index="3723" dependencies=""/>
-      <Unknown index="3724" dependencies=""/>
-      <Unknown index="3725" dependencies=""/>
-      <Unknown index="3726" dependencies=""/>
-      <Unknown index="3727" dependencies=""/>
-      <Unknown index="3728" dependencies=""/>
-      <Unknown index="3729" dependencies=""/>
-      <Unknown index="3730" dependencies=""/>
-      <Unknown index="3731" dependencies=""/>
-      <Unknown index="3732" dependencies=""/>
-      <Unknown index="3733" dependencies=""/>
-      <Unknown index="3734" dependencies=""/>
-      <Unknown index="3735" dependencies=""/>
-      <Unknown index="3736" dependencies=""/>
-      <Unknown index="3737" dependencies=""/>
-      <Unknown index="3738" dependencies=""/>
-      <Unknown index="3739" dependencies=""/>
-      <Unknown index="3740" dependencies=""/>
-      <Unknown index="3741" dependencies=""/>
-      <Unknown index="3742" dependencies=""/>
-      <Unknown index="3743" dependencies=""/>
-      <Unknown index="3744" dependencies=""/>
-      <Unknown index="3745" dependencies=""/>
-      <Unknown index="3746" dependencies=""/>
-      <Unknown index="3747" dependencies=""/>
-      <Unknown index="3748" dependencies=""/>
-      <Unknown index="3749" dependencies=""/>
-      <Unknown index="3750" dependencies=""/>
-      <Unknown index="3751" dependencies=""/>
-      <Unknown index="3752" dependencies=""/>
-      <Unknown index="3753" dependencies=""/>
-      <Unknown index="3754" dependencies=""/>
-      <Unknown index="3755" dependencies=""/>
-      <Unknown index="3756" dependencies=""/>
-      <Unknown index="3757" dependencies=""/>
-      <Unknown index="3758" dependencies=""/>
-      <Unknown index="3759" dependencies=""/>
-      <Unknown index="3760" dependencies=""/>
-      <Unknown index="3761" dependencies=""/>
-      <Unknown index="3762" dependencies=""/>
-      <Unknown index="3763" dependencies=""/>
-      <Unknown index="3764" dependencies=""/>
-      <Unknown index="3765" dependencies=""/>
-      <Unknown index="3766" dependencies=""/>
-      <Unknown index="3767" dependencies=""/>
-      <Unknown index="3768" dependencies=""/>
-      <Unknown index="3769" dependencies=""/>
-      <Unknown index="3770" dependencies=""/>
-      <Unknown index="3771" dependencies=""/>
-      <Unknown index="3772" dependencies=""/>
-      <Unknown index="3773" dependencies=""/>
-      <Unknown index="3774" dependencies=""/>
-      <Unknown index="3775" dependencies=""/>
-      <Unknown index="3776" dependencies=""/>
-      <Unknown index="3777" dependencies=""/>
-      <Unknown index="3778" dependencies=""/>
-      <Unknown index="3779" dependencies=""/>
-      <Unknown index="3780" dependencies=""/>
-      <Unknown index="3781" dependencies=""/>
-      <Unknown index="3782" dependencies=""/>
-      <Unknown index="3783" dependencies=""/>
-      <Unknown index="3784" dependencies=""/>
-      <Unknown index="3785" dependencies=""/>
-      <Unknown index="3786" dependencies=""/>
-      <Unknown index="3787" dependencies=""/>
-      <Unknown index="3788" dependencies=""/>
-      <Unknown index="3789" dependencies=""/>
-      <Unknown index="3790" dependencies=""/>
-      <Unknown index="3791" dependencies=""/>
-      <Unknown index="3792" dependencies=""/>
-      <Unknown index="3793" dependencies=""/>
-      <Unknown index="3794" dependencies=""/>
-      <Unknown index="3795" dependencies=""/>
-      <Unknown index="3796" dependencies=""/>
-      <Unknown index="3797" dependencies=""/>
-      <Unknown index="3798" dependencies=""/>
-      <Unknown index="3799" dependencies=""/>
-      <Unknown index="3800" dependencies=""/>
-      <Unknown index="3801" dependencies=""/>
-      <Unknown index="3802" dependencies=""/>
-      <Unknown index="3803" dependencies=""/>
-      <Unknown index="3804" dependencies=""/>
-      <Unknown index="3805" dependencies=""/>
-      <Unknown index="3806" dependencies=""/>
-      <Unknown index="3807" dependencies=""/>
-      <Unknown index="3808" dependencies=""/>
-      <Unknown index="3809" dependencies=""/>
-      <Unknown index="3810" dependencies=""/>
-      <Unknown index="3811" dependencies=""/>
-      <Unknown index="3812" dependencies=""/>
-      <Unknown index="3813" dependencies=""/>
-      <Unknown index="3814" dependencies=""/>
-      <Unknown index="3815" dependencies=""/>
-      <Unknown index="3816" dependencies=""/>
-      <Unknown index="3817" dependencies=""/>
-      <Unknown index="3818" dependencies=""/>
-      <Unknown index="3819" dependencies=""/>
-      <Unknown index="3820" dependencies=""/>
-      <Unknown index="3821" dependencies=""/>
-      <Unknown index="3822" dependencies=""/>
-      <Unknown index="3823" dependencies=""/>
-      <Unknown index="3824" dependencies=""/>
-      <Unknown index="3825" dependencies=""/>
-      <Unknown index="3826" dependencies=""/>
-      <Unknown index="3827" dependencies=""/>
-      <Unknown index="3828" dependencies=""/>
-      <Unknown index="3829" dependencies=""/>
-      <Unknown index="3830" dependencies=""/>
-      <Unknown index="3831" dependencies=""/>
-      <Unknown index="3832" dependencies=""/>
-      <Unknown index="3833" dependencies=""/>
-      <Unknown index="3834" dependencies=""/>
-      <Unknown index="3835" dependencies=""/>
-      <Unknown index="3836" dependencies=""/>
-      <Unknown index="3837" dependencies=""/>
-      <Unknown index="3838" dependencies=""/>
-      <Unknown index="3839" dependencies=""/>
-      <Unknown index="3840" dependencies=""/>
-      <Unknown index="3841" dependencies=""/>
-      <Unknown index="3842" dependencies=""/>
-      <Unknown index="3843" dependencies=""/>
-      <Unknown index="3844" dependencies=""/>
-      <Unknown index="3845" dependencies=""/>
-      <Unknown index="3846" dependencies=""/>
-      <Unknown index="3847" dependencies=""/>
-      <Unknown index="3848" dependencies=""/>
-      <Unknown index="3849" dependencies=""/>
-      <Unknown index="3850" dependencies=""/>
-      <Unknown index="3851" dependencies=""/>
-      <Unknown index="3852" dependencies=""/>
-      <Unknown index="3853" dependencies=""/>
-      <Unknown index="3854" dependencies=""/>
-      <Unknown index="3855" dependencies=""/>
-      <Unknown index="3856" dependencies=""/>
-      <Unknown index="3857" dependencies=""/>
-      <Unknown index="3858" dependencies=""/>
-      <Unknown index="3859" dependencies=""/>
-      <Unknown index="3860" dependencies=""/>
-      <Unknown index="3861" dependencies=""/>
-      <Unknown index="3862" dependencies=""/>
-      <Unknown index="3863" dependencies=""/>
-      <Unknown index="3864" dependencies=""/>
-      <Unknown index="3865" dependencies=""/>
-      <Unknown index="3866" dependencies=""/>
-      <Unknown index="3867" dependencies=""/>
-      <Unknown index="3868" dependencies=""/>
-      <Unknown index="3869" dependencies=""/>
-      <Unknown index="3870" dependencies=""/>
-      <Unknown index="3871" dependencies=""/>
-      <Unknown index="3872" dependencies=""/>
-      <Unknown index="3873" dependencies=""/>
-      <Unknown index="3874" dependencies=""/>
-      <Unknown index="3875" dependencies=""/>
-      <Unknown index="3876" dependencies=""/>
-      <Unknown index="3877" dependencies=""/>
-      <Unknown index="3878" dependencies=""/>
-      <Unknown index="3879" dependencies=""/>
-      <Unknown index="3880" dependencies=""/>
-      <Unknown index="3881" dependencies=""/>
-      <Unknown index="3882" dependencies=""/>
-      <Unknown index="3883" dependencies=""/>
-      <Unknown index="3884" dependencies=""/>
-      <Unknown index="3885" dependencies=""/>
-      <Unknown index="3886" dependencies=""/>
-      <Unknown index="3887" dependencies=""/>
-      <Unknown index="3888" dependencies=""/>
-      <Unknown index="3889" dependencies=""/>
-      <Unknown index="3890" dependencies=""/>
-      <Unknown index="3891" dependencies=""/>
-      <Unknown index="3892" dependencies=""/>
-      <Unknown index="3893" dependencies=""/>
-      <Unknown index="3894" dependencies=""/>
-      <Unknown index="3895" dependencies=""/>
-      <Unknown index="3896" dependencies=""/>
-      <Unknown index="3897" dependencies=""/>
-      <Unknown index="3898" dependencies=""/>
-      <Unknown index="3899" dependencies=""/>
-      <Unknown index="3900" dependencies=""/>
-      <Unknown index="3901" dependencies=""/>
-      <Unknown index="3902" dependencies=""/>
-      <Unknown index="3903" dependencies=""/>
-      <Unknown index="3904" dependencies=""/>
-      <Unknown index="3905" dependencies=""/>
-      <Unknown index="3906" dependencies=""/>
-      <Unknown index="3907" dependencies=""/>
-      <Unknown index="3908" dependencies=""/>
-      <Unknown index="3909" dependencies=""/>
-      <Unknown index="3910" dependencies=""/>
-      <Unknown index="3911" dependencies=""/>
-      <Unknown index="3912" dependencies=""/>
-      <Unknown index="3913" dependencies=""/>
-      <Unknown index="3914" dependencies=""/>
-      <Unknown index="3915" dependencies=""/>
-      <Unknown index="3916" dependencies=""/>
-      <Unknown index="3917" dependencies=""/>
-      <Unknown index="3918" dependencies=""/>
-      <Unknown index="3919" dependencies=""/>
-      <Unknown index="3920" dependencies=""/>
-      <Unknown index="3921" dependencies=""/>
-      <Unknown index="3922" dependencies=""/>
-      <Unknown index="3923" dependencies=""/>
-      <Unknown index="3924" dependencies=""/>
-      <Unknown index="3925" dependencies=""/>
-      <Unknown index="3926" dependencies=""/>
-      <Unknown index="3927" dependencies=""/>
-      <Unknown index="3928" dependencies=""/>
-      <Unknown index="3929" dependencies=""/>
-      <Unknown index="3930" dependencies=""/>
-      <Unknown index="3931" dependencies=""/>
-      <Unknown index="3932" dependencies=""/>
-      <Unknown index="3933" dependencies=""/>
-      <Unknown index="3934" dependencies=""/>
-      <Unknown index="3935" dependencies=""/>
-      <Unknown index="3936" dependencies=""/>
-      <Unknown index="3937" dependencies=""/>
-      <Unknown index="3938" dependencies=""/>
-      <Unknown index="3939" dependencies=""/>
-      <Unknown index="3940" dependencies=""/>
-      <Unknown index="3941" dependencies=""/>
-      <Unknown index="3942" dependencies=""/>
-      <Unknown index="3943" dependencies=""/>
-      <Unknown index="3944" dependencies=""/>
-      <Unknown index="3945" dependencies=""/>
-      <Unknown index="3946" dependencies=""/>
-      <Unknown index="3947" dependencies=""/>
-      <Unknown index="3948" dependencies=""/>
-      <Unknown index="3949" dependencies=""/>
-      <Unknown index="3950" dependencies=""/>
-      <Unknown index="3951" dependencies=""/>
-      <Unknown index="3952" dependencies=""/>
-      <Unknown index="3953" dependencies=""/>
-      <Unknown index="3954" dependencies=""/>
-      <Unknown index="3955" dependencies=""/>
-      <Unknown index="3956" dependencies=""/>
-      <Unknown index="3957" dependencies=""/>
-      <Unknown index="3958" dependencies=""/>
-      <Unknown index="3959" dependencies=""/>
-      <Unknown index="3960" dependencies=""/>
-      <Unknown index="3961" dependencies=""/>
-      <Unknown index="3962" dependencies=""/>
-      <Unknown index="3963" dependencies=""/>
-      <Unknown index="3964" dependencies=""/>
-      <Unknown index="3965" dependencies=""/>
-      <Unknown index="3966" dependencies=""/>
-      <Unknown index="3967" dependencies=""/>
-      <Unknown index="3968" dependencies=""/>
-      <Unknown index="3969" dependencies=""/>
-      <Unknown index="3970" dependencies=""/>
-      <Unknown index="3971" dependencies=""/>
-      <Unknown index="3972" dependencies=""/>
-      <Unknown index="3973" dependencies=""/>
-      <Unknown index="3974" dependencies=""/>
-      <Unknown index="3975" dependencies=""/>
-      <Unknown index="3976" dependencies=""/>
-      <Unknown index="3977" dependencies=""/>
-      <Unknown index="3978" dependencies=""/>
-      <Unknown index="3979" dependencies=""/>
-      <Unknown index="3980" dependencies=""/>
-      <Unknown index="3981" dependencies=""/>
-      <Unknown index="3982" dependencies=""/>
-      <Unknown index="3983" dependencies=""/>
-      <Unknown index="3984" dependencies=""/>
-      <Unknown index="3985" dependencies=""/>
-      <Unknown index="3986" dependencies=""/>
-      <Unknown index="3987" dependencies=""/>
-      <Unknown index="3988" dependencies=""/>
-      <Unknown index="3989" dependencies=""/>
-      <Unknown index="3990" dependencies=""/>
-      <Unknown index="3991" dependencies=""/>
-      <Unknown index="3992" dependencies=""/>
-      <Unknown index="3993" dependencies=""/>
-      <Unknown index="3994" dependencies=""/>
-      <Unknown index="3995" dependencies=""/>
-      <Unknown index="3996" dependencies=""/>
-      <Unknown index="3997" dependencies=""/>
-      <Unknown index="3998" dependencies=""/>
-      <Unknown index="3999" dependencies=""/>
-      <Unknown index="4000" dependencies=""/>
-      <Unknown index="4001" dependencies=""/>
-      <Unknown index="4002" dependencies=""/>
-      <Unknown index="4003" dependencies=""/>
-      <Unknown index="4004" dependencies=""/>
-      <Unknown index="4005" dependencies=""/>
-      <Unknown index="4006" dependencies=""/>
-      <Unknown index="4007" dependencies=""/>
-      <Unknown index="4008" dependencies=""/>
-      <Unknown index="4009" dependencies=""/>
-      <Unknown index="4010" dependencies=""/>
-      <Unknown index="4011" dependencies=""/>
-      <Unknown index="4012" dependencies=""/>
-      <Unknown index="4013" dependencies=""/>
-      <Unknown index="4014" dependencies=""/>
-      <Unknown index="4015" dependencies=""/>
-      <Unknown index="4016" dependencies=""/>
-      <Unknown index="4017" dependencies=""/>
-      <Unknown index="4018" dependencies=""/>
-      <Unknown index="4019" dependencies=""/>
-      <Unknown index="4020" dependencies=""/>
-      <Unknown index="4021" dependencies=""/>
-      <Unknown index="4022" dependencies=""/>
-      <Unknown index="4023" dependencies=""/>
-      <Unknown index="4024" dependencies=""/>
-      <Unknown index="4025" dependencies=""/>
-      <Unknown index="4026" dependencies=""/>
-      <Unknown index="4027" dependencies=""/>
-      <Unknown index="4028" dependencies=""/>
-      <Unknown index="4029" dependencies=""/>
-      <Unknown index="4030" dependencies=""/>
-      <Unknown index="4031" dependencies=""/>
-      <Unknown index="4032" dependencies=""/>
-      <Unknown index="4033" dependencies=""/>
-      <Unknown index="4034" dependencies=""/>
-      <Unknown index="4035" dependencies=""/>
-      <Unknown index="4036" dependencies=""/>
-      <Unknown index="4037" dependencies=""/>
-      <Unknown index="4038" dependencies=""/>
-      <Unknown index="4039" dependencies=""/>
-      <Unknown index="4040" dependencies=""/>
-      <Unknown index="4041" dependencies=""/>
-      <Unknown index="4042" dependencies=""/>
-      <Unknown index="4043" dependencies=""/>
-      <Unknown index="4044" dependencies=""/>
-      <Unknown index="4045" dependencies=""/>
-      <Unknown index="4046" dependencies=""/>
-      <Unknown index="4047" dependencies=""/>
-      <Unknown index="4048" dependencies=""/>
-      <Unknown index="4049" dependencies=""/>
-      <Unknown index="4050" dependencies=""/>
-      <Unknown index="4051" dependencies=""/>
-      <Unknown index="4052" dependencies=""/>
-      <Unknown index="4053" dependencies=""/>
-      <Unknown index="4054" dependencies=""/>
-      <Unknown index="4055" dependencies=""/>
-      <Unknown index="4056" dependencies=""/>
-      <Unknown index="4057" dependencies=""/>
-      <Unknown index="4058" dependencies=""/>
-      <Unknown index="4059" dependencies=""/>
-      <Unknown index="4060" dependencies=""/>
-      <Unknown index="4061" dependencies=""/>
-      <Unknown index="4062" dependencies=""/>
-      <Unknown index="4063" dependencies=""/>
-      <Unknown index="4064" dependencies=""/>
-      <Unknown index="4065" dependencies=""/>
-      <Unknown index="4066" dependencies=""/>
-      <Unknown index="4067" dependencies=""/>
-      <Unknown index="4068" dependencies=""/>
-      <Unknown index="4069" dependencies=""/>
-      <Unknown index="4070" dependencies=""/>
-      <Unknown index="4071" dependencies=""/>
-      <Unknown index="4072" dependencies=""/>
-      <Unknown index="4073" dependencies=""/>
-      <Unknown index="4074" dependencies=""/>
-      <Unknown index="4075" dependencies=""/>
-      <Unknown index="4076" dependencies=""/>
-      <Unknown index="4077" dependencies=""/>
-      <Unknown index="4078" dependencies=""/>
-      <Unknown index="4079" dependencies=""/>
-      <Unknown index="4080" dependencies=""/>
-      <Unknown index="4081" dependencies=""/>
-      <Unknown index="4082" dependencies=""/>
-      <Unknown index="4083" dependencies=""/>
-      <Unknown index="4084" dependencies=""/>
-      <Unknown index="4085" dependencies=""/>
-      <Unknown index="4086" dependencies=""/>
-      <Unknown index="4087" dependencies=""/>
-      <Unknown index="4088" dependencies=""/>
-      <Unknown index="4089" dependencies=""/>
-      <Unknown index="4090" dependencies=""/>
-      <Unknown index="4091" dependencies=""/>
-      <Unknown index="4092" dependencies=""/>
-      <Unknown index="4093" dependencies=""/>
-      <Unknown index="4094" dependencies=""/>
-      <Unknown index="4095" dependencies=""/>
-      <Unknown index="4096" dependencies=""/>
-      <Unknown index="4097" dependencies=""/>
-      <Unknown index="4098" dependencies=""/>
-      <Unknown index="4099" dependencies=""/>
-      <Unknown index="4100" dependencies=""/>
-      <Unknown index="4101" dependencies=""/>
-      <Unknown index="4102" dependencies=""/>
-      <Unknown index="4103" dependencies=""/>
-      <Unknown index="4104" dependencies=""/>
-      <Unknown index="4105" dependencies=""/>
-      <Unknown index="4106" dependencies=""/>
-      <Unknown index="4107" dependencies=""/>
-      <Unknown index="4108" dependencies=""/>
-      <Unknown index="4109" dependencies=""/>
-      <Unknown index="4110" dependencies=""/>
-      <Unknown index="4111" dependencies=""/>
-      <Unknown index="4112" dependencies=""/>
-      <Unknown index="4113" dependencies=""/>
-      <Unknown index="4114" dependencies=""/>
-      <Unknown index="4115" dependencies=""/>
-      <Unknown index="4116" dependencies=""/>
-      <Unknown index="4117" dependencies=""/>
-      <Unknown index="4118" dependencies=""/>
-      <Unknown index="4119" dependencies=""/>
-      <Unknown index="4120" dependencies=""/>
-      <Unknown index="4121" dependencies=""/>
-      <Unknown index="4122" dependencies=""/>
-      <Unknown index="4123" dependencies=""/>
-      <Unknown index="4124" dependencies=""/>
-      <Unknown index="4125" dependencies=""/>
-      <Unknown index="4126" dependencies=""/>
-      <Unknown index="4127" dependencies=""/>
-      <Unknown index="4128" dependencies=""/>
-      <Unknown index="4129" dependencies=""/>
-      <Unknown index="4130" dependencies=""/>
-      <Unknown index="4131" dependencies=""/>
-      <Unknown index="4132" dependencies=""/>
-      <Unknown index="4133" dependencies=""/>
-      <Unknown index="4134" dependencies=""/>
-      <Unknown index="4135" dependencies=""/>
-      <Unknown index="4136" dependencies=""/>
-      <Unknown index="4137" dependencies=""/>
-      <Unknown index="4138" dependencies=""/>
-      <Unknown index="4139" dependencies=""/>
-      <Unknown index="4140" dependencies=""/>
-      <Unknown index="4141" dependencies=""/>
-      <Unknown index="4142" dependencies=""/>
-      <Unknown index="4143" dependencies=""/>
-      <Unknown index="4144" dependencies=""/>
-      <Unknown index="4145" dependencies=""/>
-      <Unknown index="4146" dependencies=""/>
-      <Unknown index="4147" dependencies=""/>
-      <Unknown index="4148" dependencies=""/>
-      <Unknown index="4149" dependencies=""/>
-      <Unknown index="4150" dependencies=""/>
-      <Unknown index="4151" dependencies=""/>
-      <Unknown index="4152" dependencies=""/>
-      <Unknown index="4153" dependencies=""/>
-      <Unknown index="4154" dependencies=""/>
-      <Unknown index="4155" dependencies=""/>
-      <Unknown index="4156" dependencies=""/>
-      <Unknown index="4157" dependencies=""/>
-      <Unknown index="4158" dependencies=""/>
-      <Unknown index="4159" dependencies=""/>
-      <Unknown index="4160" dependencies=""/>
+      <Unknown index="45" dependencies="21"/>
+      <Unknown index="46" dependencies="21"/>
+      <Unknown index="47" dependencies="21"/>
+      <Unknown index="48" dependencies="21"/>
+      <Unknown index="49" dependencies="21"/>
+      <Unknown index="50" dependencies="21"/>
+      <Unknown index="51" dependencies="21"/>
+      <Unknown index="52" dependencies="21 22"/>
+      <Unknown index="53" dependencies="21 22"/>
+      <Unknown index="54" dependencies="21 22"/>
+      <Unknown index="55" dependencies="21 22"/>
+      <Unknown index="56" dependencies="21 22"/>
+      <Unknown index="57" dependencies="21 22"/>
+      <Unknown index="58" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="59" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="60" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="61" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="62" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="63" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="64" dependencies="21"/>
+      <Unknown index="65" dependencies="21"/>
+      <Unknown index="66" dependencies="21"/>
+      <Unknown index="67" dependencies="21"/>
+      <Unknown index="68" dependencies="21"/>
+      <Unknown index="69" dependencies="21"/>
+      <Unknown index="70" dependencies="21"/>
+      <Unknown index="71" dependencies="21 22"/>
+      <Unknown index="72" dependencies="21 22"/>
+      <Unknown index="73" dependencies="21 22"/>
+      <Unknown index="74" dependencies="21 22"/>
+      <Unknown index="75" dependencies="21 22"/>
+      <Unknown index="76" dependencies="21 22"/>
+      <Unknown index="77" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="78" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="79" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="80" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="81" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="82" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="83" dependencies="21"/>
+      <Unknown index="84" dependencies="21"/>
+      <Unknown index="85" dependencies="21"/>
+      <Unknown index="86" dependencies="21"/>
+      <Unknown index="87" dependencies="21"/>
+      <Unknown index="88" dependencies="21"/>
+      <Unknown index="89" dependencies="21"/>
+      <Unknown index="90" dependencies="21 22"/>
+      <Unknown index="91" dependencies="21 22"/>
+      <Unknown index="92" dependencies="21 22"/>
+      <Unknown index="93" dependencies="21 22"/>
+      <Unknown index="94" dependencies="21 22"/>
+      <Unknown index="95" dependencies="21 22"/>
+      <Unknown index="96" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="97" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="98" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="99" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="100" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="101" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="102" dependencies="21"/>
+      <Unknown index="103" dependencies="21"/>
+      <Unknown index="104" dependencies="21"/>
+      <Unknown index="105" dependencies="21"/>
+      <Unknown index="106" dependencies="21"/>
+      <Unknown index="107" dependencies="21"/>
+      <Unknown index="108" dependencies="21"/>
+      <Unknown index="109" dependencies="21 22"/>
+      <Unknown index="110" dependencies="21 22"/>
+      <Unknown index="111" dependencies="21 22"/>
+      <Unknown index="112" dependencies="21 22"/>
+      <Unknown index="113" dependencies="21 22"/>
+      <Unknown index="114" dependencies="21 22"/>
+      <Unknown index="115" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="116" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="117" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="118" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="119" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="120" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="121" dependencies="21"/>
+      <Unknown index="122" dependencies="21"/>
+      <Unknown index="123" dependencies="21"/>
+      <Unknown index="124" dependencies="21"/>
+      <Unknown index="125" dependencies="21"/>
+      <Unknown index="126" dependencies="21"/>
+      <Unknown index="127" dependencies="21"/>
+      <Unknown index="128" dependencies="21 22"/>
+      <Unknown index="129" dependencies="21 22"/>
+      <Unknown index="130" dependencies="21 22"/>
+      <Unknown index="131" dependencies="21 22"/>
+      <Unknown index="132" dependencies="21 22"/>
+      <Unknown index="133" dependencies="21 22"/>
+      <Unknown index="134" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="135" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="136" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="137" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="138" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="139" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="140" dependencies="21"/>
+      <Unknown index="141" dependencies="21"/>
+      <Unknown index="142" dependencies="21"/>
+      <Unknown index="143" dependencies="21"/>
+      <Unknown index="144" dependencies="21"/>
+      <Unknown index="145" dependencies="21"/>
+      <Unknown index="146" dependencies="21"/>
+      <Unknown index="147" dependencies="21 22"/>
+      <Unknown index="148" dependencies="21 22"/>
+      <Unknown index="149" dependencies="21 22"/>
+      <Unknown index="150" dependencies="21 22"/>
+      <Unknown index="151" dependencies="21 22"/>
+      <Unknown index="152" dependencies="21 22"/>
+      <Unknown index="153" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="154" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="155" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="156" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="157" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="158" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="159" dependencies="21"/>
+      <Unknown index="160" dependencies="21"/>
+      <Unknown index="161" dependencies="21"/>
+      <Unknown index="162" dependencies="21"/>
+      <Unknown index="163" dependencies="21"/>
+      <Unknown index="164" dependencies="21"/>
+      <Unknown index="165" dependencies="21"/>
+      <Unknown index="166" dependencies="21 22"/>
+      <Unknown index="167" dependencies="21 22"/>
+      <Unknown index="168" dependencies="21 22"/>
+      <Unknown index="169" dependencies="21 22"/>
+      <Unknown index="170" dependencies="21 22"/>
+      <Unknown index="171" dependencies="21 22"/>
+      <Unknown index="172" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="173" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="174" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="175" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="176" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="177" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="178" dependencies="21"/>
+      <Unknown index="179" dependencies="21"/>
+      <Unknown index="180" dependencies="21"/>
+      <Unknown index="181" dependencies="21"/>
+      <Unknown index="182" dependencies="21"/>
+      <Unknown index="183" dependencies="21"/>
+      <Unknown index="184" dependencies="21"/>
+      <Unknown index="185" dependencies="21 22"/>
+      <Unknown index="186" dependencies="21 22"/>
+      <Unknown index="187" dependencies="21 22"/>
+      <Unknown index="188" dependencies="21 22"/>
+      <Unknown index="189" dependencies="21 22"/>
+      <Unknown index="190" dependencies="21 22"/>
+      <Unknown index="191" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="192" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="193" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="194" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="195" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="196" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="197" dependencies="21"/>
+      <Unknown index="198" dependencies="21"/>
+      <Unknown index="199" dependencies="21"/>
+      <Unknown index="200" dependencies="21"/>
+      <Unknown index="201" dependencies="21"/>
+      <Unknown index="202" dependencies="21"/>
+      <Unknown index="203" dependencies="21"/>
+      <Unknown index="204" dependencies="21 22"/>
+      <Unknown index="205" dependencies="21 22"/>
+      <Unknown index="206" dependencies="21 22"/>
+      <Unknown index="207" dependencies="21 22"/>
+      <Unknown index="208" dependencies="21 22"/>
+      <Unknown index="209" dependencies="21 22"/>
+      <Unknown index="210" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="211" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="212" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="213" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="214" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="215" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="216" dependencies="21"/>
+      <Unknown index="217" dependencies="21"/>
+      <Unknown index="218" dependencies="21"/>
+      <Unknown index="219" dependencies="21"/>
+      <Unknown index="220" dependencies="21"/>
+      <Unknown index="221" dependencies="21"/>
+      <Unknown index="222" dependencies="21"/>
+      <Unknown index="223" dependencies="21 22"/>
+      <Unknown index="224" dependencies="21 22"/>
+      <Unknown index="225" dependencies="21 22"/>
+      <Unknown index="226" dependencies="21 22"/>
+      <Unknown index="227" dependencies="21 22"/>
+      <Unknown index="228" dependencies="21 22"/>
+      <Unknown index="229" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="230" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="231" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="232" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="233" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="234" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="235" dependencies="21"/>
+      <Unknown index="236" dependencies="21"/>
+      <Unknown index="237" dependencies="21"/>
+      <Unknown index="238" dependencies="21"/>
+      <Unknown index="239" dependencies="21"/>
+      <Unknown index="240" dependencies="21"/>
+      <Unknown index="241" dependencies="21"/>
+      <Unknown index="242" dependencies="21 22"/>
+      <Unknown index="243" dependencies="21 22"/>
+      <Unknown index="244" dependencies="21 22"/>
+      <Unknown index="245" dependencies="21 22"/>
+      <Unknown index="246" dependencies="21 22"/>
+      <Unknown index="247" dependencies="21 22"/>
+      <Unknown index="248" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="249" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="250" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="251" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="252" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="253" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="254" dependencies="21"/>
+      <Unknown index="255" dependencies="21"/>
+      <Unknown index="256" dependencies="21"/>
+      <Unknown index="257" dependencies="21"/>
+      <Unknown index="258" dependencies="21"/>
+      <Unknown index="259" dependencies="21"/>
+      <Unknown index="260" dependencies="21"/>
+      <Unknown index="261" dependencies="21 22"/>
+      <Unknown index="262" dependencies="21 22"/>
+      <Unknown index="263" dependencies="21 22"/>
+      <Unknown index="264" dependencies="21 22"/>
+      <Unknown index="265" dependencies="21 22"/>
+      <Unknown index="266" dependencies="21 22"/>
+      <Unknown index="267" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="268" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="269" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="270" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="271" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="272" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="273" dependencies="21"/>
+      <Unknown index="274" dependencies="21"/>
+      <Unknown index="275" dependencies="21"/>
+      <Unknown index="276" dependencies="21"/>
+      <Unknown index="277" dependencies="21"/>
+      <Unknown index="278" dependencies="21"/>
+      <Unknown index="279" dependencies="21"/>
+      <Unknown index="280" dependencies="21 22"/>
+      <Unknown index="281" dependencies="21 22"/>
+      <Unknown index="282" dependencies="21 22"/>
+      <Unknown index="283" dependencies="21 22"/>
+      <Unknown index="284" dependencies="21 22"/>
+      <Unknown index="285" dependencies="21 22"/>
+      <Unknown index="286" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="287" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="288" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="289" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="290" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="291" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="292" dependencies="21"/>
+      <Unknown index="293" dependencies="21"/>
+      <Unknown index="294" dependencies="21"/>
+      <Unknown index="295" dependencies="21"/>
+      <Unknown index="296" dependencies="21"/>
+      <Unknown index="297" dependencies="21"/>
+      <Unknown index="298" dependencies="21"/>
+      <Unknown index="299" dependencies="21 22"/>
+      <Unknown index="300" dependencies="21 22"/>
+      <Unknown index="301" dependencies="21 22"/>
+      <Unknown index="302" dependencies="21 22"/>
+      <Unknown index="303" dependencies="21 22"/>
+      <Unknown index="304" dependencies="21 22"/>
+      <Unknown index="305" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="306" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="307" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="308" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="309" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="310" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="311" dependencies="21"/>
+      <Unknown index="312" dependencies="21"/>
+      <Unknown index="313" dependencies="21"/>
+      <Unknown index="314" dependencies="21"/>
+      <Unknown index="315" dependencies="21"/>
+      <Unknown index="316" dependencies="21"/>
+      <Unknown index="317" dependencies="21"/>
+      <Unknown index="318" dependencies="21 22"/>
+      <Unknown index="319" dependencies="21 22"/>
+      <Unknown index="320" dependencies="21 22"/>
+      <Unknown index="321" dependencies="21 22"/>
+      <Unknown index="322" dependencies="21 22"/>
+      <Unknown index="323" dependencies="21 22"/>
+      <Unknown index="324" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="325" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="326" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="327" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="328" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="329" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="330" dependencies="21"/>
+      <Unknown index="331" dependencies="21"/>
+      <Unknown index="332" dependencies="21"/>
+      <Unknown index="333" dependencies="21"/>
+      <Unknown index="334" dependencies="21"/>
+      <Unknown index="335" dependencies="21"/>
+      <Unknown index="336" dependencies="21"/>
+      <Unknown index="337" dependencies="21 22"/>
+      <Unknown index="338" dependencies="21 22"/>
+      <Unknown index="339" dependencies="21 22"/>
+      <Unknown index="340" dependencies="21 22"/>
+      <Unknown index="341" dependencies="21 22"/>
+      <Unknown index="342" dependencies="21 22"/>
+      <Unknown index="343" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="344" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="345" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="346" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="347" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="348" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="349" dependencies="21"/>
+      <Unknown index="350" dependencies="21"/>
+      <Unknown index="351" dependencies="21"/>
+      <Unknown index="352" dependencies="21"/>
+      <Unknown index="353" dependencies="21"/>
+      <Unknown index="354" dependencies="21"/>
+      <Unknown index="355" dependencies="21"/>
+      <Unknown index="356" dependencies="21 22"/>
+      <Unknown index="357" dependencies="21 22"/>
+      <Unknown index="358" dependencies="21 22"/>
+      <Unknown index="359" dependencies="21 22"/>
+      <Unknown index="360" dependencies="21 22"/>
+      <Unknown index="361" dependencies="21 22"/>
+      <Unknown index="362" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="363" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="364" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="365" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="366" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="367" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="368" dependencies="21"/>
+      <Unknown index="369" dependencies="21"/>
+      <Unknown index="370" dependencies="21"/>
+      <Unknown index="371" dependencies="21"/>
+      <Unknown index="372" dependencies="21"/>
+      <Unknown index="373" dependencies="21"/>
+      <Unknown index="374" dependencies="21"/>
+      <Unknown index="375" dependencies="21 22"/>
+      <Unknown index="376" dependencies="21 22"/>
+      <Unknown index="377" dependencies="21 22"/>
+      <Unknown index="378" dependencies="21 22"/>
+      <Unknown index="379" dependencies="21 22"/>
+      <Unknown index="380" dependencies="21 22"/>
+      <Unknown index="381" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="382" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="383" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="384" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="385" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="386" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="387" dependencies="21"/>
+      <Unknown index="388" dependencies="21"/>
+      <Unknown index="389" dependencies="21"/>
+      <Unknown index="390" dependencies="21"/>
+      <Unknown index="391" dependencies="21"/>
+      <Unknown index="392" dependencies="21"/>
+      <Unknown index="393" dependencies="21"/>
+      <Unknown index="394" dependencies="21 22"/>
+      <Unknown index="395" dependencies="21 22"/>
+      <Unknown index="396" dependencies="21 22"/>
+      <Unknown index="397" dependencies="21 22"/>
+      <Unknown index="398" dependencies="21 22"/>
+      <Unknown index="399" dependencies="21 22"/>
+      <Unknown index="400" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="401" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="402" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="403" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="404" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="405" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="406" dependencies="21"/>
+      <Unknown index="407" dependencies="21"/>
+      <Unknown index="408" dependencies="21"/>
+      <Unknown index="409" dependencies="21"/>
+      <Unknown index="410" dependencies="21"/>
+      <Unknown index="411" dependencies="21"/>
+      <Unknown index="412" dependencies="21"/>
+      <Unknown index="413" dependencies="21 22"/>
+      <Unknown index="414" dependencies="21 22"/>
+      <Unknown index="415" dependencies="21 22"/>
+      <Unknown index="416" dependencies="21 22"/>
+      <Unknown index="417" dependencies="21 22"/>
+      <Unknown index="418" dependencies="21 22"/>
+      <Unknown index="419" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="420" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="421" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="422" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="423" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="424" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="425" dependencies="21"/>
+      <Unknown index="426" dependencies="21"/>
+      <Unknown index="427" dependencies="21"/>
+      <Unknown index="428" dependencies="21"/>
+      <Unknown index="429" dependencies="21"/>
+      <Unknown index="430" dependencies="21"/>
+      <Unknown index="431" dependencies="21"/>
+      <Unknown index="432" dependencies="21 22"/>
+      <Unknown index="433" dependencies="21 22"/>
+      <Unknown index="434" dependencies="21 22"/>
+      <Unknown index="435" dependencies="21 22"/>
+      <Unknown index="436" dependencies="21 22"/>
+      <Unknown index="437" dependencies="21 22"/>
+      <Unknown index="438" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="439" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="440" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="441" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="442" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="443" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="444" dependencies="21"/>
+      <Unknown index="445" dependencies="21"/>
+      <Unknown index="446" dependencies="21"/>
+      <Unknown index="447" dependencies="21"/>
+      <Unknown index="448" dependencies="21"/>
+      <Unknown index="449" dependencies="21"/>
+      <Unknown index="450" dependencies="21"/>
+      <Unknown index="451" dependencies="21 22"/>
+      <Unknown index="452" dependencies="21 22"/>
+      <Unknown index="453" dependencies="21 22"/>
+      <Unknown index="454" dependencies="21 22"/>
+      <Unknown index="455" dependencies="21 22"/>
+      <Unknown index="456" dependencies="21 22"/>
+      <Unknown index="457" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="458" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="459" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="460" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="461" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="462" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="463" dependencies="21"/>
+      <Unknown index="464" dependencies="21"/>
+      <Unknown index="465" dependencies="21"/>
+      <Unknown index="466" dependencies="21"/>
+      <Unknown index="467" dependencies="21"/>
+      <Unknown index="468" dependencies="21"/>
+      <Unknown index="469" dependencies="21"/>
+      <Unknown index="470" dependencies="21 22"/>
+      <Unknown index="471" dependencies="21 22"/>
+      <Unknown index="472" dependencies="21 22"/>
+      <Unknown index="473" dependencies="21 22"/>
+      <Unknown index="474" dependencies="21 22"/>
+      <Unknown index="475" dependencies="21 22"/>
+      <Unknown index="476" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="477" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="478" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="479" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="480" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="481" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="482" dependencies="21"/>
+      <Unknown index="483" dependencies="21"/>
+      <Unknown index="484" dependencies="21"/>
+      <Unknown index="485" dependencies="21"/>
+      <Unknown index="486" dependencies="21"/>
+      <Unknown index="487" dependencies="21"/>
+      <Unknown index="488" dependencies="21"/>
+      <Unknown index="489" dependencies="21 22"/>
+      <Unknown index="490" dependencies="21 22"/>
+      <Unknown index="491" dependencies="21 22"/>
+      <Unknown index="492" dependencies="21 22"/>
+      <Unknown index="493" dependencies="21 22"/>
+      <Unknown index="494" dependencies="21 22"/>
+      <Unknown index="495" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="496" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="497" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="498" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="499" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="500" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="501" dependencies="21"/>
+      <Unknown index="502" dependencies="21"/>
+      <Unknown index="503" dependencies="21"/>
+      <Unknown index="504" dependencies="21"/>
+      <Unknown index="505" dependencies="21"/>
+      <Unknown index="506" dependencies="21"/>
+      <Unknown index="507" dependencies="21"/>
+      <Unknown index="508" dependencies="21 22"/>
+      <Unknown index="509" dependencies="21 22"/>
+      <Unknown index="510" dependencies="21 22"/>
+      <Unknown index="511" dependencies="21 22"/>
+      <Unknown index="512" dependencies="21 22"/>
+      <Unknown index="513" dependencies="21 22"/>
+      <Unknown index="514" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="515" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="516" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="517" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="518" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="519" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="520" dependencies="21"/>
+      <Unknown index="521" dependencies="21"/>
+      <Unknown index="522" dependencies="21"/>
+      <Unknown index="523" dependencies="21"/>
+      <Unknown index="524" dependencies="21"/>
+      <Unknown index="525" dependencies="21"/>
+      <Unknown index="526" dependencies="21"/>
+      <Unknown index="527" dependencies="21 22"/>
+      <Unknown index="528" dependencies="21 22"/>
+      <Unknown index="529" dependencies="21 22"/>
+      <Unknown index="530" dependencies="21 22"/>
+      <Unknown index="531" dependencies="21 22"/>
+      <Unknown index="532" dependencies="21 22"/>
+      <Unknown index="533" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="534" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="535" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="536" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="537" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="538" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="539" dependencies="21"/>
+      <Unknown index="540" dependencies="21"/>
+      <Unknown index="541" dependencies="21"/>
+      <Unknown index="542" dependencies="21"/>
+      <Unknown index="543" dependencies="21"/>
+      <Unknown index="544" dependencies="21"/>
+      <Unknown index="545" dependencies="21"/>
+      <Unknown index="546" dependencies="21 22"/>
+      <Unknown index="547" dependencies="21 22"/>
+      <Unknown index="548" dependencies="21 22"/>
+      <Unknown index="549" dependencies="21 22"/>
+      <Unknown index="550" dependencies="21 22"/>
+      <Unknown index="551" dependencies="21 22"/>
+      <Unknown index="552" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="553" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="554" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="555" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="556" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="557" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="558" dependencies="21"/>
+      <Unknown index="559" dependencies="21"/>
+      <Unknown index="560" dependencies="21"/>
+      <Unknown index="561" dependencies="21"/>
+      <Unknown index="562" dependencies="21"/>
+      <Unknown index="563" dependencies="21"/>
+      <Unknown index="564" dependencies="21"/>
+      <Unknown index="565" dependencies="21 22"/>
+      <Unknown index="566" dependencies="21 22"/>
+      <Unknown index="567" dependencies="21 22"/>
+      <Unknown index="568" dependencies="21 22"/>
+      <Unknown index="569" dependencies="21 22"/>
+      <Unknown index="570" dependencies="21 22"/>
+      <Unknown index="571" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="572" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="573" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="574" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="575" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="576" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="577" dependencies="21"/>
+      <Unknown index="578" dependencies="21"/>
+      <Unknown index="579" dependencies="21"/>
+      <Unknown index="580" dependencies="21"/>
+      <Unknown index="581" dependencies="21"/>
+      <Unknown index="582" dependencies="21"/>
+      <Unknown index="583" dependencies="21"/>
+      <Unknown index="584" dependencies="21 22"/>
+      <Unknown index="585" dependencies="21 22"/>
+      <Unknown index="586" dependencies="21 22"/>
+      <Unknown index="587" dependencies="21 22"/>
+      <Unknown index="588" dependencies="21 22"/>
+      <Unknown index="589" dependencies="21 22"/>
+      <Unknown index="590" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="591" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="592" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="593" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="594" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="595" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="596" dependencies="21"/>
+      <Unknown index="597" dependencies="21"/>
+      <Unknown index="598" dependencies="21"/>
+      <Unknown index="599" dependencies="21"/>
+      <Unknown index="600" dependencies="21"/>
+      <Unknown index="601" dependencies="21"/>
+      <Unknown index="602" dependencies="21"/>
+      <Unknown index="603" dependencies="21 22"/>
+      <Unknown index="604" dependencies="21 22"/>
+      <Unknown index="605" dependencies="21 22"/>
+      <Unknown index="606" dependencies="21 22"/>
+      <Unknown index="607" dependencies="21 22"/>
+      <Unknown index="608" dependencies="21 22"/>
+      <Unknown index="609" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="610" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="611" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="612" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="613" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="614" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="615" dependencies="21"/>
+      <Unknown index="616" dependencies="21"/>
+      <Unknown index="617" dependencies="21"/>
+      <Unknown index="618" dependencies="21"/>
+      <Unknown index="619" dependencies="21"/>
+      <Unknown index="620" dependencies="21"/>
+      <Unknown index="621" dependencies="21"/>
+      <Unknown index="622" dependencies="21 22"/>
+      <Unknown index="623" dependencies="21 22"/>
+      <Unknown index="624" dependencies="21 22"/>
+      <Unknown index="625" dependencies="21 22"/>
+      <Unknown index="626" dependencies="21 22"/>
+      <Unknown index="627" dependencies="21 22"/>
+      <Unknown index="628" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="629" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="630" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="631" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="632" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="633" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="634" dependencies="21"/>
+      <Unknown index="635" dependencies="21"/>
+      <Unknown index="636" dependencies="21"/>
+      <Unknown index="637" dependencies="21"/>
+      <Unknown index="638" dependencies="21"/>
+      <Unknown index="639" dependencies="21"/>
+      <Unknown index="640" dependencies="21"/>
+      <Unknown index="641" dependencies="21 22"/>
+      <Unknown index="642" dependencies="21 22"/>
+      <Unknown index="643" dependencies="21 22"/>
+      <Unknown index="644" dependencies="21 22"/>
+      <Unknown index="645" dependencies="21 22"/>
+      <Unknown index="646" dependencies="21 22"/>
+      <Unknown index="647" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="648" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="649" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="650" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="651" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="652" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="653" dependencies="21"/>
+      <Unknown index="654" dependencies="21"/>
+      <Unknown index="655" dependencies="21"/>
+      <Unknown index="656" dependencies="21"/>
+      <Unknown index="657" dependencies="21"/>
+      <Unknown index="658" dependencies="21"/>
+      <Unknown index="659" dependencies="21"/>
+      <Unknown index="660" dependencies="21 22"/>
+      <Unknown index="661" dependencies="21 22"/>
+      <Unknown index="662" dependencies="21 22"/>
+      <Unknown index="663" dependencies="21 22"/>
+      <Unknown index="664" dependencies="21 22"/>
+      <Unknown index="665" dependencies="21 22"/>
+      <Unknown index="666" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="667" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="668" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="669" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="670" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="671" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="672" dependencies="21"/>
+      <Unknown index="673" dependencies="21"/>
+      <Unknown index="674" dependencies="21"/>
+      <Unknown index="675" dependencies="21"/>
+      <Unknown index="676" dependencies="21"/>
+      <Unknown index="677" dependencies="21"/>
+      <Unknown index="678" dependencies="21"/>
+      <Unknown index="679" dependencies="21 22"/>
+      <Unknown index="680" dependencies="21 22"/>
+      <Unknown index="681" dependencies="21 22"/>
+      <Unknown index="682" dependencies="21 22"/>
+      <Unknown index="683" dependencies="21 22"/>
+      <Unknown index="684" dependencies="21 22"/>
+      <Unknown index="685" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="686" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="687" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="688" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="689" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="690" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="691" dependencies="21"/>
+      <Unknown index="692" dependencies="21"/>
+      <Unknown index="693" dependencies="21"/>
+      <Unknown index="694" dependencies="21"/>
+      <Unknown index="695" dependencies="21"/>
+      <Unknown index="696" dependencies="21"/>
+      <Unknown index="697" dependencies="21"/>
+      <Unknown index="698" dependencies="21 22"/>
+      <Unknown index="699" dependencies="21 22"/>
+      <Unknown index="700" dependencies="21 22"/>
+      <Unknown index="701" dependencies="21 22"/>
+      <Unknown index="702" dependencies="21 22"/>
+      <Unknown index="703" dependencies="21 22"/>
+      <Unknown index="704" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="705" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="706" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="707" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="708" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="709" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="710" dependencies="21"/>
+      <Unknown index="711" dependencies="21"/>
+      <Unknown index="712" dependencies="21"/>
+      <Unknown index="713" dependencies="21"/>
+      <Unknown index="714" dependencies="21"/>
+      <Unknown index="715" dependencies="21"/>
+      <Unknown index="716" dependencies="21"/>
+      <Unknown index="717" dependencies="21 22"/>
+      <Unknown index="718" dependencies="21 22"/>
+      <Unknown index="719" dependencies="21 22"/>
+      <Unknown index="720" dependencies="21 22"/>
+      <Unknown index="721" dependencies="21 22"/>
+      <Unknown index="722" dependencies="21 22"/>
+      <Unknown index="723" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="724" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="725" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="726" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="727" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="728" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="729" dependencies="21"/>
+      <Unknown index="730" dependencies="21"/>
+      <Unknown index="731" dependencies="21"/>
+      <Unknown index="732" dependencies="21"/>
+      <Unknown index="733" dependencies="21"/>
+      <Unknown index="734" dependencies="21"/>
+      <Unknown index="735" dependencies="21"/>
+      <Unknown index="736" dependencies="21 22"/>
+      <Unknown index="737" dependencies="21 22"/>
+      <Unknown index="738" dependencies="21 22"/>
+      <Unknown index="739" dependencies="21 22"/>
+      <Unknown index="740" dependencies="21 22"/>
+      <Unknown index="741" dependencies="21 22"/>
+      <Unknown index="742" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="743" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="744" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="745" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="746" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="747" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="748" dependencies="21"/>
+      <Unknown index="749" dependencies="21"/>
+      <Unknown index="750" dependencies="21"/>
+      <Unknown index="751" dependencies="21"/>
+      <Unknown index="752" dependencies="21"/>
+      <Unknown index="753" dependencies="21"/>
+      <Unknown index="754" dependencies="21"/>
+      <Unknown index="755" dependencies="21 22"/>
+      <Unknown index="756" dependencies="21 22"/>
+      <Unknown index="757" dependencies="21 22"/>
+      <Unknown index="758" dependencies="21 22"/>
+      <Unknown index="759" dependencies="21 22"/>
+      <Unknown index="760" dependencies="21 22"/>
+      <Unknown index="761" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="762" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="763" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="764" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="765" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="766" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="767" dependencies="21"/>
+      <Unknown index="768" dependencies="21"/>
+      <Unknown index="769" dependencies="21"/>
+      <Unknown index="770" dependencies="21"/>
+      <Unknown index="771" dependencies="21"/>
+      <Unknown index="772" dependencies="21"/>
+      <Unknown index="773" dependencies="21"/>
+      <Unknown index="774" dependencies="21 22"/>
+      <Unknown index="775" dependencies="21 22"/>
+      <Unknown index="776" dependencies="21 22"/>
+      <Unknown index="777" dependencies="21 22"/>
+      <Unknown index="778" dependencies="21 22"/>
+      <Unknown index="779" dependencies="21 22"/>
+      <Unknown index="780" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="781" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="782" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="783" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="784" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="785" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="786" dependencies="21"/>
+      <Unknown index="787" dependencies="21"/>
+      <Unknown index="788" dependencies="21"/>
+      <Unknown index="789" dependencies="21"/>
+      <Unknown index="790" dependencies="21"/>
+      <Unknown index="791" dependencies="21"/>
+      <Unknown index="792" dependencies="21"/>
+      <Unknown index="793" dependencies="21 22"/>
+      <Unknown index="794" dependencies="21 22"/>
+      <Unknown index="795" dependencies="21 22"/>
+      <Unknown index="796" dependencies="21 22"/>
+      <Unknown index="797" dependencies="21 22"/>
+      <Unknown index="798" dependencies="21 22"/>
+      <Unknown index="799" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="800" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="801" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="802" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="803" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="804" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="805" dependencies="21"/>
+      <Unknown index="806" dependencies="21"/>
+      <Unknown index="807" dependencies="21"/>
+      <Unknown index="808" dependencies="21"/>
+      <Unknown index="809" dependencies="21"/>
+      <Unknown index="810" dependencies="21"/>
+      <Unknown index="811" dependencies="21"/>
+      <Unknown index="812" dependencies="21 22"/>
+      <Unknown index="813" dependencies="21 22"/>
+      <Unknown index="814" dependencies="21 22"/>
+      <Unknown index="815" dependencies="21 22"/>
+      <Unknown index="816" dependencies="21 22"/>
+      <Unknown index="817" dependencies="21 22"/>
+      <Unknown index="818" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="819" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="820" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="821" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="822" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="823" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="824" dependencies="21"/>
+      <Unknown index="825" dependencies="21"/>
+      <Unknown index="826" dependencies="21"/>
+      <Unknown index="827" dependencies="21"/>
+      <Unknown index="828" dependencies="21"/>
+      <Unknown index="829" dependencies="21"/>
+      <Unknown index="830" dependencies="21"/>
+      <Unknown index="831" dependencies="21 22"/>
+      <Unknown index="832" dependencies="21 22"/>
+      <Unknown index="833" dependencies="21 22"/>
+      <Unknown index="834" dependencies="21 22"/>
+      <Unknown index="835" dependencies="21 22"/>
+      <Unknown index="836" dependencies="21 22"/>
+      <Unknown index="837" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="838" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="839" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="840" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="841" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="842" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="843" dependencies="21"/>
+      <Unknown index="844" dependencies="21"/>
+      <Unknown index="845" dependencies="21"/>
+      <Unknown index="846" dependencies="21"/>
+      <Unknown index="847" dependencies="21"/>
+      <Unknown index="848" dependencies="21"/>
+      <Unknown index="849" dependencies="21"/>
+      <Unknown index="850" dependencies="21 22"/>
+      <Unknown index="851" dependencies="21 22"/>
+      <Unknown index="852" dependencies="21 22"/>
+      <Unknown index="853" dependencies="21 22"/>
+      <Unknown index="854" dependencies="21 22"/>
+      <Unknown index="855" dependencies="21 22"/>
+      <Unknown index="856" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="857" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="858" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="859" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="860" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="861" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="862" dependencies="21"/>
+      <Unknown index="863" dependencies="21"/>
+      <Unknown index="864" dependencies="21"/>
+      <Unknown index="865" dependencies="21"/>
+      <Unknown index="866" dependencies="21"/>
+      <Unknown index="867" dependencies="21"/>
+      <Unknown index="868" dependencies="21"/>
+      <Unknown index="869" dependencies="21 22"/>
+      <Unknown index="870" dependencies="21 22"/>
+      <Unknown index="871" dependencies="21 22"/>
+      <Unknown index="872" dependencies="21 22"/>
+      <Unknown index="873" dependencies="21 22"/>
+      <Unknown index="874" dependencies="21 22"/>
+      <Unknown index="875" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="876" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="877" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="878" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="879" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="880" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="881" dependencies="21"/>
+      <Unknown index="882" dependencies="21"/>
+      <Unknown index="883" dependencies="21"/>
+      <Unknown index="884" dependencies="21"/>
+      <Unknown index="885" dependencies="21"/>
+      <Unknown index="886" dependencies="21"/>
+      <Unknown index="887" dependencies="21"/>
+      <Unknown index="888" dependencies="21 22"/>
+      <Unknown index="889" dependencies="21 22"/>
+      <Unknown index="890" dependencies="21 22"/>
+      <Unknown index="891" dependencies="21 22"/>
+      <Unknown index="892" dependencies="21 22"/>
+      <Unknown index="893" dependencies="21 22"/>
+      <Unknown index="894" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="895" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="896" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="897" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="898" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="899" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="900" dependencies="21"/>
+      <Unknown index="901" dependencies="21"/>
+      <Unknown index="902" dependencies="21"/>
+      <Unknown index="903" dependencies="21"/>
+      <Unknown index="904" dependencies="21"/>
+      <Unknown index="905" dependencies="21"/>
+      <Unknown index="906" dependencies="21"/>
+      <Unknown index="907" dependencies="21 22"/>
+      <Unknown index="908" dependencies="21 22"/>
+      <Unknown index="909" dependencies="21 22"/>
+      <Unknown index="910" dependencies="21 22"/>
+      <Unknown index="911" dependencies="21 22"/>
+      <Unknown index="912" dependencies="21 22"/>
+      <Unknown index="913" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="914" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="915" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="916" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="917" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="918" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="919" dependencies="21"/>
+      <Unknown index="920" dependencies="21"/>
+      <Unknown index="921" dependencies="21"/>
+      <Unknown index="922" dependencies="21"/>
+      <Unknown index="923" dependencies="21"/>
+      <Unknown index="924" dependencies="21"/>
+      <Unknown index="925" dependencies="21"/>
+      <Unknown index="926" dependencies="21 22"/>
+      <Unknown index="927" dependencies="21 22"/>
+      <Unknown index="928" dependencies="21 22"/>
+      <Unknown index="929" dependencies="21 22"/>
+      <Unknown index="930" dependencies="21 22"/>
+      <Unknown index="931" dependencies="21 22"/>
+      <Unknown index="932" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="933" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="934" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="935" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="936" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="937" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="938" dependencies="21"/>
+      <Unknown index="939" dependencies="21"/>
+      <Unknown index="940" dependencies="21"/>
+      <Unknown index="941" dependencies="21"/>
+      <Unknown index="942" dependencies="21"/>
+      <Unknown index="943" dependencies="21"/>
+      <Unknown index="944" dependencies="21"/>
+      <Unknown index="945" dependencies="21 22"/>
+      <Unknown index="946" dependencies="21 22"/>
+      <Unknown index="947" dependencies="21 22"/>
+      <Unknown index="948" dependencies="21 22"/>
+      <Unknown index="949" dependencies="21 22"/>
+      <Unknown index="950" dependencies="21 22"/>
+      <Unknown index="951" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="952" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="953" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="954" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="955" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="956" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="957" dependencies="21"/>
+      <Unknown index="958" dependencies="21"/>
+      <Unknown index="959" dependencies="21"/>
+      <Unknown index="960" dependencies="21"/>
+      <Unknown index="961" dependencies="21"/>
+      <Unknown index="962" dependencies="21"/>
+      <Unknown index="963" dependencies="21"/>
+      <Unknown index="964" dependencies="21 22"/>
+      <Unknown index="965" dependencies="21 22"/>
+      <Unknown index="966" dependencies="21 22"/>
+      <Unknown index="967" dependencies="21 22"/>
+      <Unknown index="968" dependencies="21 22"/>
+      <Unknown index="969" dependencies="21 22"/>
+      <Unknown index="970" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="971" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="972" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="973" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="974" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="975" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="976" dependencies="21"/>
+      <Unknown index="977" dependencies="21"/>
+      <Unknown index="978" dependencies="21"/>
+      <Unknown index="979" dependencies="21"/>
+      <Unknown index="980" dependencies="21"/>
+      <Unknown index="981" dependencies="21"/>
+      <Unknown index="982" dependencies="21"/>
+      <Unknown index="983" dependencies="21 22"/>
+      <Unknown index="984" dependencies="21 22"/>
+      <Unknown index="985" dependencies="21 22"/>
+      <Unknown index="986" dependencies="21 22"/>
+      <Unknown index="987" dependencies="21 22"/>
+      <Unknown index="988" dependencies="21 22"/>
+      <Unknown index="989" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="990" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="991" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="992" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="993" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="994" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="995" dependencies="21"/>
+      <Unknown index="996" dependencies="21"/>
+      <Unknown index="997" dependencies="21"/>
+      <Unknown index="998" dependencies="21"/>
+      <Unknown index="999" dependencies="21"/>
+      <Unknown index="1000" dependencies="21"/>
+      <Unknown index="1001" dependencies="21"/>
+      <Unknown index="1002" dependencies="21 22"/>
+      <Unknown index="1003" dependencies="21 22"/>
+      <Unknown index="1004" dependencies="21 22"/>
+      <Unknown index="1005" dependencies="21 22"/>
+      <Unknown index="1006" dependencies="21 22"/>
+      <Unknown index="1007" dependencies="21 22"/>
+      <Unknown index="1008" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1009" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1010" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1011" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1012" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1013" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1014" dependencies="21"/>
+      <Unknown index="1015" dependencies="21"/>
+      <Unknown index="1016" dependencies="21"/>
+      <Unknown index="1017" dependencies="21"/>
+      <Unknown index="1018" dependencies="21"/>
+      <Unknown index="1019" dependencies="21"/>
+      <Unknown index="1020" dependencies="21"/>
+      <Unknown index="1021" dependencies="21 22"/>
+      <Unknown index="1022" dependencies="21 22"/>
+      <Unknown index="1023" dependencies="21 22"/>
+      <Unknown index="1024" dependencies="21 22"/>
+      <Unknown index="1025" dependencies="21 22"/>
+      <Unknown index="1026" dependencies="21 22"/>
+      <Unknown index="1027" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1028" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1029" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1030" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1031" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1032" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1033" dependencies="21"/>
+      <Unknown index="1034" dependencies="21"/>
+      <Unknown index="1035" dependencies="21"/>
+      <Unknown index="1036" dependencies="21"/>
+      <Unknown index="1037" dependencies="21"/>
+      <Unknown index="1038" dependencies="21"/>
+      <Unknown index="1039" dependencies="21"/>
+      <Unknown index="1040" dependencies="21 22"/>
+      <Unknown index="1041" dependencies="21 22"/>
+      <Unknown index="1042" dependencies="21 22"/>
+      <Unknown index="1043" dependencies="21 22"/>
+      <Unknown index="1044" dependencies="21 22"/>
+      <Unknown index="1045" dependencies="21 22"/>
+      <Unknown index="1046" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1047" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1048" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1049" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1050" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1051" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1052" dependencies="21"/>
+      <Unknown index="1053" dependencies="21"/>
+      <Unknown index="1054" dependencies="21"/>
+      <Unknown index="1055" dependencies="21"/>
+      <Unknown index="1056" dependencies="21"/>
+      <Unknown index="1057" dependencies="21"/>
+      <Unknown index="1058" dependencies="21"/>
+      <Unknown index="1059" dependencies="21 22"/>
+      <Unknown index="1060" dependencies="21 22"/>
+      <Unknown index="1061" dependencies="21 22"/>
+      <Unknown index="1062" dependencies="21 22"/>
+      <Unknown index="1063" dependencies="21 22"/>
+      <Unknown index="1064" dependencies="21 22"/>
+      <Unknown index="1065" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1066" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1067" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1068" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1069" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1070" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1071" dependencies="21"/>
+      <Unknown index="1072" dependencies="21"/>
+      <Unknown index="1073" dependencies="21"/>
+      <Unknown index="1074" dependencies="21"/>
+      <Unknown index="1075" dependencies="21"/>
+      <Unknown index="1076" dependencies="21"/>
+      <Unknown index="1077" dependencies="21"/>
+      <Unknown index="1078" dependencies="21 22"/>
+      <Unknown index="1079" dependencies="21 22"/>
+      <Unknown index="1080" dependencies="21 22"/>
+      <Unknown index="1081" dependencies="21 22"/>
+      <Unknown index="1082" dependencies="21 22"/>
+      <Unknown index="1083" dependencies="21 22"/>
+      <Unknown index="1084" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1085" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1086" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1087" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1088" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1089" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1090" dependencies="21"/>
+      <Unknown index="1091" dependencies="21"/>
+      <Unknown index="1092" dependencies="21"/>
+      <Unknown index="1093" dependencies="21"/>
+      <Unknown index="1094" dependencies="21"/>
+      <Unknown index="1095" dependencies="21"/>
+      <Unknown index="1096" dependencies="21"/>
+      <Unknown index="1097" dependencies="21 22"/>
+      <Unknown index="1098" dependencies="21 22"/>
+      <Unknown index="1099" dependencies="21 22"/>
+      <Unknown index="1100" dependencies="21 22"/>
+      <Unknown index="1101" dependencies="21 22"/>
+      <Unknown index="1102" dependencies="21 22"/>
+      <Unknown index="1103" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1104" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1105" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1106" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1107" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1108" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1109" dependencies="21"/>
+      <Unknown index="1110" dependencies="21"/>
+      <Unknown index="1111" dependencies="21"/>
+      <Unknown index="1112" dependencies="21"/>
+      <Unknown index="1113" dependencies="21"/>
+      <Unknown index="1114" dependencies="21"/>
+      <Unknown index="1115" dependencies="21"/>
+      <Unknown index="1116" dependencies="21 22"/>
+      <Unknown index="1117" dependencies="21 22"/>
+      <Unknown index="1118" dependencies="21 22"/>
+      <Unknown index="1119" dependencies="21 22"/>
+      <Unknown index="1120" dependencies="21 22"/>
+      <Unknown index="1121" dependencies="21 22"/>
+      <Unknown index="1122" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1123" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1124" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1125" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1126" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1127" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1128" dependencies="21"/>
+      <Unknown index="1129" dependencies="21"/>
+      <Unknown index="1130" dependencies="21"/>
+      <Unknown index="1131" dependencies="21"/>
+      <Unknown index="1132" dependencies="21"/>
+      <Unknown index="1133" dependencies="21"/>
+      <Unknown index="1134" dependencies="21"/>
+      <Unknown index="1135" dependencies="21 22"/>
+      <Unknown index="1136" dependencies="21 22"/>
+      <Unknown index="1137" dependencies="21 22"/>
+      <Unknown index="1138" dependencies="21 22"/>
+      <Unknown index="1139" dependencies="21 22"/>
+      <Unknown index="1140" dependencies="21 22"/>
+      <Unknown index="1141" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1142" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1143" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1144" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1145" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1146" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1147" dependencies="21"/>
+      <Unknown index="1148" dependencies="21"/>
+      <Unknown index="1149" dependencies="21"/>
+      <Unknown index="1150" dependencies="21"/>
+      <Unknown index="1151" dependencies="21"/>
+      <Unknown index="1152" dependencies="21"/>
+      <Unknown index="1153" dependencies="21"/>
+      <Unknown index="1154" dependencies="21 22"/>
+      <Unknown index="1155" dependencies="21 22"/>
+      <Unknown index="1156" dependencies="21 22"/>
+      <Unknown index="1157" dependencies="21 22"/>
+      <Unknown index="1158" dependencies="21 22"/>
+      <Unknown index="1159" dependencies="21 22"/>
+      <Unknown index="1160" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1161" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1162" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1163" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1164" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1165" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1166" dependencies="21"/>
+      <Unknown index="1167" dependencies="21"/>
+      <Unknown index="1168" dependencies="21"/>
+      <Unknown index="1169" dependencies="21"/>
+      <Unknown index="1170" dependencies="21"/>
+      <Unknown index="1171" dependencies="21"/>
+      <Unknown index="1172" dependencies="21"/>
+      <Unknown index="1173" dependencies="21 22"/>
+      <Unknown index="1174" dependencies="21 22"/>
+      <Unknown index="1175" dependencies="21 22"/>
+      <Unknown index="1176" dependencies="21 22"/>
+      <Unknown index="1177" dependencies="21 22"/>
+      <Unknown index="1178" dependencies="21 22"/>
+      <Unknown index="1179" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1180" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1181" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1182" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1183" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1184" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1185" dependencies="21"/>
+      <Unknown index="1186" dependencies="21"/>
+      <Unknown index="1187" dependencies="21"/>
+      <Unknown index="1188" dependencies="21"/>
+      <Unknown index="1189" dependencies="21"/>
+      <Unknown index="1190" dependencies="21"/>
+      <Unknown index="1191" dependencies="21"/>
+      <Unknown index="1192" dependencies="21 22"/>
+      <Unknown index="1193" dependencies="21 22"/>
+      <Unknown index="1194" dependencies="21 22"/>
+      <Unknown index="1195" dependencies="21 22"/>
+      <Unknown index="1196" dependencies="21 22"/>
+      <Unknown index="1197" dependencies="21 22"/>
+      <Unknown index="1198" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1199" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1200" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1201" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1202" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1203" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1204" dependencies="21"/>
+      <Unknown index="1205" dependencies="21"/>
+      <Unknown index="1206" dependencies="21"/>
+      <Unknown index="1207" dependencies="21"/>
+      <Unknown index="1208" dependencies="21"/>
+      <Unknown index="1209" dependencies="21"/>
+      <Unknown index="1210" dependencies="21"/>
+      <Unknown index="1211" dependencies="21 22"/>
+      <Unknown index="1212" dependencies="21 22"/>
+      <Unknown index="1213" dependencies="21 22"/>
+      <Unknown index="1214" dependencies="21 22"/>
+      <Unknown index="1215" dependencies="21 22"/>
+      <Unknown index="1216" dependencies="21 22"/>
+      <Unknown index="1217" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1218" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1219" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1220" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1221" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1222" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1223" dependencies="21"/>
+      <Unknown index="1224" dependencies="21"/>
+      <Unknown index="1225" dependencies="21"/>
+      <Unknown index="1226" dependencies="21"/>
+      <Unknown index="1227" dependencies="21"/>
+      <Unknown index="1228" dependencies="21"/>
+      <Unknown index="1229" dependencies="21"/>
+      <Unknown index="1230" dependencies="21 22"/>
+      <Unknown index="1231" dependencies="21 22"/>
+      <Unknown index="1232" dependencies="21 22"/>
+      <Unknown index="1233" dependencies="21 22"/>
+      <Unknown index="1234" dependencies="21 22"/>
+      <Unknown index="1235" dependencies="21 22"/>
+      <Unknown index="1236" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1237" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1238" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1239" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1240" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1241" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1242" dependencies="21"/>
+      <Unknown index="1243" dependencies="21"/>
+      <Unknown index="1244" dependencies="21"/>
+      <Unknown index="1245" dependencies="21"/>
+      <Unknown index="1246" dependencies="21"/>
+      <Unknown index="1247" dependencies="21"/>
+      <Unknown index="1248" dependencies="21"/>
+      <Unknown index="1249" dependencies="21 22"/>
+      <Unknown index="1250" dependencies="21 22"/>
+      <Unknown index="1251" dependencies="21 22"/>
+      <Unknown index="1252" dependencies="21 22"/>
+      <Unknown index="1253" dependencies="21 22"/>
+      <Unknown index="1254" dependencies="21 22"/>
+      <Unknown index="1255" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1256" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1257" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1258" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1259" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1260" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1261" dependencies="21"/>
+      <Unknown index="1262" dependencies="21"/>
+      <Unknown index="1263" dependencies="21"/>
+      <Unknown index="1264" dependencies="21"/>
+      <Unknown index="1265" dependencies="21"/>
+      <Unknown index="1266" dependencies="21"/>
+      <Unknown index="1267" dependencies="21"/>
+      <Unknown index="1268" dependencies="21 22"/>
+      <Unknown index="1269" dependencies="21 22"/>
+      <Unknown index="1270" dependencies="21 22"/>
+      <Unknown index="1271" dependencies="21 22"/>
+      <Unknown index="1272" dependencies="21 22"/>
+      <Unknown index="1273" dependencies="21 22"/>
+      <Unknown index="1274" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1275" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1276" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1277" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1278" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1279" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1280" dependencies="21"/>
+      <Unknown index="1281" dependencies="21"/>
+      <Unknown index="1282" dependencies="21"/>
+      <Unknown index="1283" dependencies="21"/>
+      <Unknown index="1284" dependencies="21"/>
+      <Unknown index="1285" dependencies="21"/>
+      <Unknown index="1286" dependencies="21"/>
+      <Unknown index="1287" dependencies="21 22"/>
+      <Unknown index="1288" dependencies="21 22"/>
+      <Unknown index="1289" dependencies="21 22"/>
+      <Unknown index="1290" dependencies="21 22"/>
+      <Unknown index="1291" dependencies="21 22"/>
+      <Unknown index="1292" dependencies="21 22"/>
+      <Unknown index="1293" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1294" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1295" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1296" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1297" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1298" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1299" dependencies="21"/>
+      <Unknown index="1300" dependencies="21"/>
+      <Unknown index="1301" dependencies="21"/>
+      <Unknown index="1302" dependencies="21"/>
+      <Unknown index="1303" dependencies="21"/>
+      <Unknown index="1304" dependencies="21"/>
+      <Unknown index="1305" dependencies="21"/>
+      <Unknown index="1306" dependencies="21 22"/>
+      <Unknown index="1307" dependencies="21 22"/>
+      <Unknown index="1308" dependencies="21 22"/>
+      <Unknown index="1309" dependencies="21 22"/>
+      <Unknown index="1310" dependencies="21 22"/>
+      <Unknown index="1311" dependencies="21 22"/>
+      <Unknown index="1312" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1313" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1314" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1315" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1316" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1317" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1318" dependencies="21"/>
+      <Unknown index="1319" dependencies="21"/>
+      <Unknown index="1320" dependencies="21"/>
+      <Unknown index="1321" dependencies="21"/>
+      <Unknown index="1322" dependencies="21"/>
+      <Unknown index="1323" dependencies="21"/>
+      <Unknown index="1324" dependencies="21"/>
+      <Unknown index="1325" dependencies="21 22"/>
+      <Unknown index="1326" dependencies="21 22"/>
+      <Unknown index="1327" dependencies="21 22"/>
+      <Unknown index="1328" dependencies="21 22"/>
+      <Unknown index="1329" dependencies="21 22"/>
+      <Unknown index="1330" dependencies="21 22"/>
+      <Unknown index="1331" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1332" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1333" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1334" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1335" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1336" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1337" dependencies="21"/>
+      <Unknown index="1338" dependencies="21"/>
+      <Unknown index="1339" dependencies="21"/>
+      <Unknown index="1340" dependencies="21"/>
+      <Unknown index="1341" dependencies="21"/>
+      <Unknown index="1342" dependencies="21"/>
+      <Unknown index="1343" dependencies="21"/>
+      <Unknown index="1344" dependencies="21 22"/>
+      <Unknown index="1345" dependencies="21 22"/>
+      <Unknown index="1346" dependencies="21 22"/>
+      <Unknown index="1347" dependencies="21 22"/>
+      <Unknown index="1348" dependencies="21 22"/>
+      <Unknown index="1349" dependencies="21 22"/>
+      <Unknown index="1350" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1351" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1352" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1353" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1354" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1355" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1356" dependencies="21"/>
+      <Unknown index="1357" dependencies="21"/>
+      <Unknown index="1358" dependencies="21"/>
+      <Unknown index="1359" dependencies="21"/>
+      <Unknown index="1360" dependencies="21"/>
+      <Unknown index="1361" dependencies="21"/>
+      <Unknown index="1362" dependencies="21"/>
+      <Unknown index="1363" dependencies="21 22"/>
+      <Unknown index="1364" dependencies="21 22"/>
+      <Unknown index="1365" dependencies="21 22"/>
+      <Unknown index="1366" dependencies="21 22"/>
+      <Unknown index="1367" dependencies="21 22"/>
+      <Unknown index="1368" dependencies="21 22"/>
+      <Unknown index="1369" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1370" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1371" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1372" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1373" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1374" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1375" dependencies="21"/>
+      <Unknown index="1376" dependencies="21"/>
+      <Unknown index="1377" dependencies="21"/>
+      <Unknown index="1378" dependencies="21"/>
+      <Unknown index="1379" dependencies="21"/>
+      <Unknown index="1380" dependencies="21"/>
+      <Unknown index="1381" dependencies="21"/>
+      <Unknown index="1382" dependencies="21 22"/>
+      <Unknown index="1383" dependencies="21 22"/>
+      <Unknown index="1384" dependencies="21 22"/>
+      <Unknown index="1385" dependencies="21 22"/>
+      <Unknown index="1386" dependencies="21 22"/>
+      <Unknown index="1387" dependencies="21 22"/>
+      <Unknown index="1388" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1389" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1390" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1391" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1392" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1393" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1394" dependencies="21"/>
+      <Unknown index="1395" dependencies="21"/>
+      <Unknown index="1396" dependencies="21"/>
+      <Unknown index="1397" dependencies="21"/>
+      <Unknown index="1398" dependencies="21"/>
+      <Unknown index="1399" dependencies="21"/>
+      <Unknown index="1400" dependencies="21"/>
+      <Unknown index="1401" dependencies="21 22"/>
+      <Unknown index="1402" dependencies="21 22"/>
+      <Unknown index="1403" dependencies="21 22"/>
+      <Unknown index="1404" dependencies="21 22"/>
+      <Unknown index="1405" dependencies="21 22"/>
+      <Unknown index="1406" dependencies="21 22"/>
+      <Unknown index="1407" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1408" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1409" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1410" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1411" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1412" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1413" dependencies="21"/>
+      <Unknown index="1414" dependencies="21"/>
+      <Unknown index="1415" dependencies="21"/>
+      <Unknown index="1416" dependencies="21"/>
+      <Unknown index="1417" dependencies="21"/>
+      <Unknown index="1418" dependencies="21"/>
+      <Unknown index="1419" dependencies="21"/>
+      <Unknown index="1420" dependencies="21 22"/>
+      <Unknown index="1421" dependencies="21 22"/>
+      <Unknown index="1422" dependencies="21 22"/>
+      <Unknown index="1423" dependencies="21 22"/>
+      <Unknown index="1424" dependencies="21 22"/>
+      <Unknown index="1425" dependencies="21 22"/>
+      <Unknown index="1426" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1427" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1428" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1429" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1430" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1431" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1432" dependencies="21"/>
+      <Unknown index="1433" dependencies="21"/>
+      <Unknown index="1434" dependencies="21"/>
+      <Unknown index="1435" dependencies="21"/>
+      <Unknown index="1436" dependencies="21"/>
+      <Unknown index="1437" dependencies="21"/>
+      <Unknown index="1438" dependencies="21"/>
+      <Unknown index="1439" dependencies="21 22"/>
+      <Unknown index="1440" dependencies="21 22"/>
+      <Unknown index="1441" dependencies="21 22"/>
+      <Unknown index="1442" dependencies="21 22"/>
+      <Unknown index="1443" dependencies="21 22"/>
+      <Unknown index="1444" dependencies="21 22"/>
+      <Unknown index="1445" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1446" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1447" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1448" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1449" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1450" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1451" dependencies="21"/>
+      <Unknown index="1452" dependencies="21"/>
+      <Unknown index="1453" dependencies="21"/>
+      <Unknown index="1454" dependencies="21"/>
+      <Unknown index="1455" dependencies="21"/>
+      <Unknown index="1456" dependencies="21"/>
+      <Unknown index="1457" dependencies="21"/>
+      <Unknown index="1458" dependencies="21 22"/>
+      <Unknown index="1459" dependencies="21 22"/>
+      <Unknown index="1460" dependencies="21 22"/>
+      <Unknown index="1461" dependencies="21 22"/>
+      <Unknown index="1462" dependencies="21 22"/>
+      <Unknown index="1463" dependencies="21 22"/>
+      <Unknown index="1464" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1465" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1466" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1467" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1468" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1469" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1470" dependencies="21"/>
+      <Unknown index="1471" dependencies="21"/>
+      <Unknown index="1472" dependencies="21"/>
+      <Unknown index="1473" dependencies="21"/>
+      <Unknown index="1474" dependencies="21"/>
+      <Unknown index="1475" dependencies="21"/>
+      <Unknown index="1476" dependencies="21"/>
+      <Unknown index="1477" dependencies="21 22"/>
+      <Unknown index="1478" dependencies="21 22"/>
+      <Unknown index="1479" dependencies="21 22"/>
+      <Unknown index="1480" dependencies="21 22"/>
+      <Unknown index="1481" dependencies="21 22"/>
+      <Unknown index="1482" dependencies="21 22"/>
+      <Unknown index="1483" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1484" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1485" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1486" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1487" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1488" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1489" dependencies="21"/>
+      <Unknown index="1490" dependencies="21"/>
+      <Unknown index="1491" dependencies="21"/>
+      <Unknown index="1492" dependencies="21"/>
+      <Unknown index="1493" dependencies="21"/>
+      <Unknown index="1494" dependencies="21"/>
+      <Unknown index="1495" dependencies="21"/>
+      <Unknown index="1496" dependencies="21 22"/>
+      <Unknown index="1497" dependencies="21 22"/>
+      <Unknown index="1498" dependencies="21 22"/>
+      <Unknown index="1499" dependencies="21 22"/>
+      <Unknown index="1500" dependencies="21 22"/>
+      <Unknown index="1501" dependencies="21 22"/>
+      <Unknown index="1502" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1503" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1504" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1505" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1506" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1507" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1508" dependencies="21"/>
+      <Unknown index="1509" dependencies="21"/>
+      <Unknown index="1510" dependencies="21"/>
+      <Unknown index="1511" dependencies="21"/>
+      <Unknown index="1512" dependencies="21"/>
+      <Unknown index="1513" dependencies="21"/>
+      <Unknown index="1514" dependencies="21"/>
+      <Unknown index="1515" dependencies="21 22"/>
+      <Unknown index="1516" dependencies="21 22"/>
+      <Unknown index="1517" dependencies="21 22"/>
+      <Unknown index="1518" dependencies="21 22"/>
+      <Unknown index="1519" dependencies="21 22"/>
+      <Unknown index="1520" dependencies="21 22"/>
+      <Unknown index="1521" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1522" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1523" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1524" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1525" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1526" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1527" dependencies="21"/>
+      <Unknown index="1528" dependencies="21"/>
+      <Unknown index="1529" dependencies="21"/>
+      <Unknown index="1530" dependencies="21"/>
+      <Unknown index="1531" dependencies="21"/>
+      <Unknown index="1532" dependencies="21"/>
+      <Unknown index="1533" dependencies="21"/>
+      <Unknown index="1534" dependencies="21 22"/>
+      <Unknown index="1535" dependencies="21 22"/>
+      <Unknown index="1536" dependencies="21 22"/>
+      <Unknown index="1537" dependencies="21 22"/>
+      <Unknown index="1538" dependencies="21 22"/>
+      <Unknown index="1539" dependencies="21 22"/>
+      <Unknown index="1540" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1541" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1542" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1543" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1544" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1545" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1546" dependencies="21"/>
+      <Unknown index="1547" dependencies="21"/>
+      <Unknown index="1548" dependencies="21"/>
+      <Unknown index="1549" dependencies="21"/>
+      <Unknown index="1550" dependencies="21"/>
+      <Unknown index="1551" dependencies="21"/>
+      <Unknown index="1552" dependencies="21"/>
+      <Unknown index="1553" dependencies="21 22"/>
+      <Unknown index="1554" dependencies="21 22"/>
+      <Unknown index="1555" dependencies="21 22"/>
+      <Unknown index="1556" dependencies="21 22"/>
+      <Unknown index="1557" dependencies="21 22"/>
+      <Unknown index="1558" dependencies="21 22"/>
+      <Unknown index="1559" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1560" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1561" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1562" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1563" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1564" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1565" dependencies="21"/>
+      <Unknown index="1566" dependencies="21"/>
+      <Unknown index="1567" dependencies="21"/>
+      <Unknown index="1568" dependencies="21"/>
+      <Unknown index="1569" dependencies="21"/>
+      <Unknown index="1570" dependencies="21"/>
+      <Unknown index="1571" dependencies="21"/>
+      <Unknown index="1572" dependencies="21 22"/>
+      <Unknown index="1573" dependencies="21 22"/>
+      <Unknown index="1574" dependencies="21 22"/>
+      <Unknown index="1575" dependencies="21 22"/>
+      <Unknown index="1576" dependencies="21 22"/>
+      <Unknown index="1577" dependencies="21 22"/>
+      <Unknown index="1578" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1579" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1580" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1581" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1582" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1583" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1584" dependencies="21"/>
+      <Unknown index="1585" dependencies="21"/>
+      <Unknown index="1586" dependencies="21"/>
+      <Unknown index="1587" dependencies="21"/>
+      <Unknown index="1588" dependencies="21"/>
+      <Unknown index="1589" dependencies="21"/>
+      <Unknown index="1590" dependencies="21"/>
+      <Unknown index="1591" dependencies="21 22"/>
+      <Unknown index="1592" dependencies="21 22"/>
+      <Unknown index="1593" dependencies="21 22"/>
+      <Unknown index="1594" dependencies="21 22"/>
+      <Unknown index="1595" dependencies="21 22"/>
+      <Unknown index="1596" dependencies="21 22"/>
+      <Unknown index="1597" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1598" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1599" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1600" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1601" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1602" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1603" dependencies="21"/>
+      <Unknown index="1604" dependencies="21"/>
+      <Unknown index="1605" dependencies="21"/>
+      <Unknown index="1606" dependencies="21"/>
+      <Unknown index="1607" dependencies="21"/>
+      <Unknown index="1608" dependencies="21"/>
+      <Unknown index="1609" dependencies="21"/>
+      <Unknown index="1610" dependencies="21 22"/>
+      <Unknown index="1611" dependencies="21 22"/>
+      <Unknown index="1612" dependencies="21 22"/>
+      <Unknown index="1613" dependencies="21 22"/>
+      <Unknown index="1614" dependencies="21 22"/>
+      <Unknown index="1615" dependencies="21 22"/>
+      <Unknown index="1616" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1617" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1618" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1619" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1620" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1621" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1622" dependencies="21"/>
+      <Unknown index="1623" dependencies="21"/>
+      <Unknown index="1624" dependencies="21"/>
+      <Unknown index="1625" dependencies="21"/>
+      <Unknown index="1626" dependencies="21"/>
+      <Unknown index="1627" dependencies="21"/>
+      <Unknown index="1628" dependencies="21"/>
+      <Unknown index="1629" dependencies="21 22"/>
+      <Unknown index="1630" dependencies="21 22"/>
+      <Unknown index="1631" dependencies="21 22"/>
+      <Unknown index="1632" dependencies="21 22"/>
+      <Unknown index="1633" dependencies="21 22"/>
+      <Unknown index="1634" dependencies="21 22"/>
+      <Unknown index="1635" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1636" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1637" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1638" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1639" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1640" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1641" dependencies="21"/>
+      <Unknown index="1642" dependencies="21"/>
+      <Unknown index="1643" dependencies="21"/>
+      <Unknown index="1644" dependencies="21"/>
+      <Unknown index="1645" dependencies="21"/>
+      <Unknown index="1646" dependencies="21"/>
+      <Unknown index="1647" dependencies="21"/>
+      <Unknown index="1648" dependencies="21 22"/>
+      <Unknown index="1649" dependencies="21 22"/>
+      <Unknown index="1650" dependencies="21 22"/>
+      <Unknown index="1651" dependencies="21 22"/>
+      <Unknown index="1652" dependencies="21 22"/>
+      <Unknown index="1653" dependencies="21 22"/>
+      <Unknown index="1654" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1655" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1656" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1657" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1658" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1659" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1660" dependencies="21"/>
+      <Unknown index="1661" dependencies="21"/>
+      <Unknown index="1662" dependencies="21"/>
+      <Unknown index="1663" dependencies="21"/>
+      <Unknown index="1664" dependencies="21"/>
+      <Unknown index="1665" dependencies="21"/>
+      <Unknown index="1666" dependencies="21"/>
+      <Unknown index="1667" dependencies="21 22"/>
+      <Unknown index="1668" dependencies="21 22"/>
+      <Unknown index="1669" dependencies="21 22"/>
+      <Unknown index="1670" dependencies="21 22"/>
+      <Unknown index="1671" dependencies="21 22"/>
+      <Unknown index="1672" dependencies="21 22"/>
+      <Unknown index="1673" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1674" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1675" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1676" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1677" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1678" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1679" dependencies="21"/>
+      <Unknown index="1680" dependencies="21"/>
+      <Unknown index="1681" dependencies="21"/>
+      <Unknown index="1682" dependencies="21"/>
+      <Unknown index="1683" dependencies="21"/>
+      <Unknown index="1684" dependencies="21"/>
+      <Unknown index="1685" dependencies="21"/>
+      <Unknown index="1686" dependencies="21 22"/>
+      <Unknown index="1687" dependencies="21 22"/>
+      <Unknown index="1688" dependencies="21 22"/>
+      <Unknown index="1689" dependencies="21 22"/>
+      <Unknown index="1690" dependencies="21 22"/>
+      <Unknown index="1691" dependencies="21 22"/>
+      <Unknown index="1692" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1693" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1694" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1695" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1696" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1697" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1698" dependencies="21"/>
+      <Unknown index="1699" dependencies="21"/>
+      <Unknown index="1700" dependencies="21"/>
+      <Unknown index="1701" dependencies="21"/>
+      <Unknown index="1702" dependencies="21"/>
+      <Unknown index="1703" dependencies="21"/>
+      <Unknown index="1704" dependencies="21"/>
+      <Unknown index="1705" dependencies="21 22"/>
+      <Unknown index="1706" dependencies="21 22"/>
+      <Unknown index="1707" dependencies="21 22"/>
+      <Unknown index="1708" dependencies="21 22"/>
+      <Unknown index="1709" dependencies="21 22"/>
+      <Unknown index="1710" dependencies="21 22"/>
+      <Unknown index="1711" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1712" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1713" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1714" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1715" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1716" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1717" dependencies="21"/>
+      <Unknown index="1718" dependencies="21"/>
+      <Unknown index="1719" dependencies="21"/>
+      <Unknown index="1720" dependencies="21"/>
+      <Unknown index="1721" dependencies="21"/>
+      <Unknown index="1722" dependencies="21"/>
+      <Unknown index="1723" dependencies="21"/>
+      <Unknown index="1724" dependencies="21 22"/>
+      <Unknown index="1725" dependencies="21 22"/>
+      <Unknown index="1726" dependencies="21 22"/>
+      <Unknown index="1727" dependencies="21 22"/>
+      <Unknown index="1728" dependencies="21 22"/>
+      <Unknown index="1729" dependencies="21 22"/>
+      <Unknown index="1730" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1731" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1732" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1733" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1734" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1735" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1736" dependencies="21"/>
+      <Unknown index="1737" dependencies="21"/>
+      <Unknown index="1738" dependencies="21"/>
+      <Unknown index="1739" dependencies="21"/>
+      <Unknown index="1740" dependencies="21"/>
+      <Unknown index="1741" dependencies="21"/>
+      <Unknown index="1742" dependencies="21"/>
+      <Unknown index="1743" dependencies="21 22"/>
+      <Unknown index="1744" dependencies="21 22"/>
+      <Unknown index="1745" dependencies="21 22"/>
+      <Unknown index="1746" dependencies="21 22"/>
+      <Unknown index="1747" dependencies="21 22"/>
+      <Unknown index="1748" dependencies="21 22"/>
+      <Unknown index="1749" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1750" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1751" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1752" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1753" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1754" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1755" dependencies="21"/>
+      <Unknown index="1756" dependencies="21"/>
+      <Unknown index="1757" dependencies="21"/>
+      <Unknown index="1758" dependencies="21"/>
+      <Unknown index="1759" dependencies="21"/>
+      <Unknown index="1760" dependencies="21"/>
+      <Unknown index="1761" dependencies="21"/>
+      <Unknown index="1762" dependencies="21 22"/>
+      <Unknown index="1763" dependencies="21 22"/>
+      <Unknown index="1764" dependencies="21 22"/>
+      <Unknown index="1765" dependencies="21 22"/>
+      <Unknown index="1766" dependencies="21 22"/>
+      <Unknown index="1767" dependencies="21 22"/>
+      <Unknown index="1768" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1769" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1770" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1771" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1772" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1773" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1774" dependencies="21"/>
+      <Unknown index="1775" dependencies="21"/>
+      <Unknown index="1776" dependencies="21"/>
+      <Unknown index="1777" dependencies="21"/>
+      <Unknown index="1778" dependencies="21"/>
+      <Unknown index="1779" dependencies="21"/>
+      <Unknown index="1780" dependencies="21"/>
+      <Unknown index="1781" dependencies="21 22"/>
+      <Unknown index="1782" dependencies="21 22"/>
+      <Unknown index="1783" dependencies="21 22"/>
+      <Unknown index="1784" dependencies="21 22"/>
+      <Unknown index="1785" dependencies="21 22"/>
+      <Unknown index="1786" dependencies="21 22"/>
+      <Unknown index="1787" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1788" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1789" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1790" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1791" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1792" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1793" dependencies="21"/>
+      <Unknown index="1794" dependencies="21"/>
+      <Unknown index="1795" dependencies="21"/>
+      <Unknown index="1796" dependencies="21"/>
+      <Unknown index="1797" dependencies="21"/>
+      <Unknown index="1798" dependencies="21"/>
+      <Unknown index="1799" dependencies="21"/>
+      <Unknown index="1800" dependencies="21 22"/>
+      <Unknown index="1801" dependencies="21 22"/>
+      <Unknown index="1802" dependencies="21 22"/>
+      <Unknown index="1803" dependencies="21 22"/>
+      <Unknown index="1804" dependencies="21 22"/>
+      <Unknown index="1805" dependencies="21 22"/>
+      <Unknown index="1806" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1807" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1808" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1809" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1810" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1811" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1812" dependencies="21"/>
+      <Unknown index="1813" dependencies="21"/>
+      <Unknown index="1814" dependencies="21"/>
+      <Unknown index="1815" dependencies="21"/>
+      <Unknown index="1816" dependencies="21"/>
+      <Unknown index="1817" dependencies="21"/>
+      <Unknown index="1818" dependencies="21"/>
+      <Unknown index="1819" dependencies="21 22"/>
+      <Unknown index="1820" dependencies="21 22"/>
+      <Unknown index="1821" dependencies="21 22"/>
+      <Unknown index="1822" dependencies="21 22"/>
+      <Unknown index="1823" dependencies="21 22"/>
+      <Unknown index="1824" dependencies="21 22"/>
+      <Unknown index="1825" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1826" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1827" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1828" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1829" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1830" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1831" dependencies="21"/>
+      <Unknown index="1832" dependencies="21"/>
+      <Unknown index="1833" dependencies="21"/>
+      <Unknown index="1834" dependencies="21"/>
+      <Unknown index="1835" dependencies="21"/>
+      <Unknown index="1836" dependencies="21"/>
+      <Unknown index="1837" dependencies="21"/>
+      <Unknown index="1838" dependencies="21 22"/>
+      <Unknown index="1839" dependencies="21 22"/>
+      <Unknown index="1840" dependencies="21 22"/>
+      <Unknown index="1841" dependencies="21 22"/>
+      <Unknown index="1842" dependencies="21 22"/>
+      <Unknown index="1843" dependencies="21 22"/>
+      <Unknown index="1844" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1845" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1846" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1847" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1848" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1849" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1850" dependencies="21"/>
+      <Unknown index="1851" dependencies="21"/>
+      <Unknown index="1852" dependencies="21"/>
+      <Unknown index="1853" dependencies="21"/>
+      <Unknown index="1854" dependencies="21"/>
+      <Unknown index="1855" dependencies="21"/>
+      <Unknown index="1856" dependencies="21"/>
+      <Unknown index="1857" dependencies="21 22"/>
+      <Unknown index="1858" dependencies="21 22"/>
+      <Unknown index="1859" dependencies="21 22"/>
+      <Unknown index="1860" dependencies="21 22"/>
+      <Unknown index="1861" dependencies="21 22"/>
+      <Unknown index="1862" dependencies="21 22"/>
+      <Unknown index="1863" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1864" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1865" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1866" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1867" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1868" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1869" dependencies="21"/>
+      <Unknown index="1870" dependencies="21"/>
+      <Unknown index="1871" dependencies="21"/>
+      <Unknown index="1872" dependencies="21"/>
+      <Unknown index="1873" dependencies="21"/>
+      <Unknown index="1874" dependencies="21"/>
+      <Unknown index="1875" dependencies="21"/>
+      <Unknown index="1876" dependencies="21 22"/>
+      <Unknown index="1877" dependencies="21 22"/>
+      <Unknown index="1878" dependencies="21 22"/>
+      <Unknown index="1879" dependencies="21 22"/>
+      <Unknown index="1880" dependencies="21 22"/>
+      <Unknown index="1881" dependencies="21 22"/>
+      <Unknown index="1882" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1883" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1884" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1885" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1886" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1887" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1888" dependencies="21"/>
+      <Unknown index="1889" dependencies="21"/>
+      <Unknown index="1890" dependencies="21"/>
+      <Unknown index="1891" dependencies="21"/>
+      <Unknown index="1892" dependencies="21"/>
+      <Unknown index="1893" dependencies="21"/>
+      <Unknown index="1894" dependencies="21"/>
+      <Unknown index="1895" dependencies="21 22"/>
+      <Unknown index="1896" dependencies="21 22"/>
+      <Unknown index="1897" dependencies="21 22"/>
+      <Unknown index="1898" dependencies="21 22"/>
+      <Unknown index="1899" dependencies="21 22"/>
+      <Unknown index="1900" dependencies="21 22"/>
+      <Unknown index="1901" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1902" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1903" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1904" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1905" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1906" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1907" dependencies="21"/>
+      <Unknown index="1908" dependencies="21"/>
+      <Unknown index="1909" dependencies="21"/>
+      <Unknown index="1910" dependencies="21"/>
+      <Unknown index="1911" dependencies="21"/>
+      <Unknown index="1912" dependencies="21"/>
+      <Unknown index="1913" dependencies="21"/>
+      <Unknown index="1914" dependencies="21 22"/>
+      <Unknown index="1915" dependencies="21 22"/>
+      <Unknown index="1916" dependencies="21 22"/>
+      <Unknown index="1917" dependencies="21 22"/>
+      <Unknown index="1918" dependencies="21 22"/>
+      <Unknown index="1919" dependencies="21 22"/>
+      <Unknown index="1920" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1921" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1922" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1923" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1924" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1925" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1926" dependencies="21"/>
+      <Unknown index="1927" dependencies="21"/>
+      <Unknown index="1928" dependencies="21"/>
+      <Unknown index="1929" dependencies="21"/>
+      <Unknown index="1930" dependencies="21"/>
+      <Unknown index="1931" dependencies="21"/>
+      <Unknown index="1932" dependencies="21"/>
+      <Unknown index="1933" dependencies="21 22"/>
+      <Unknown index="1934" dependencies="21 22"/>
+      <Unknown index="1935" dependencies="21 22"/>
+      <Unknown index="1936" dependencies="21 22"/>
+      <Unknown index="1937" dependencies="21 22"/>
+      <Unknown index="1938" dependencies="21 22"/>
+      <Unknown index="1939" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1940" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1941" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1942" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1943" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1944" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1945" dependencies="21"/>
+      <Unknown index="1946" dependencies="21"/>
+      <Unknown index="1947" dependencies="21"/>
+      <Unknown index="1948" dependencies="21"/>
+      <Unknown index="1949" dependencies="21"/>
+      <Unknown index="1950" dependencies="21"/>
+      <Unknown index="1951" dependencies="21"/>
+      <Unknown index="1952" dependencies="21 22"/>
+      <Unknown index="1953" dependencies="21 22"/>
+      <Unknown index="1954" dependencies="21 22"/>
+      <Unknown index="1955" dependencies="21 22"/>
+      <Unknown index="1956" dependencies="21 22"/>
+      <Unknown index="1957" dependencies="21 22"/>
+      <Unknown index="1958" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1959" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1960" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1961" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1962" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1963" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1964" dependencies="21"/>
+      <Unknown index="1965" dependencies="21"/>
+      <Unknown index="1966" dependencies="21"/>
+      <Unknown index="1967" dependencies="21"/>
+      <Unknown index="1968" dependencies="21"/>
+      <Unknown index="1969" dependencies="21"/>
+      <Unknown index="1970" dependencies="21"/>
+      <Unknown index="1971" dependencies="21 22"/>
+      <Unknown index="1972" dependencies="21 22"/>
+      <Unknown index="1973" dependencies="21 22"/>
+      <Unknown index="1974" dependencies="21 22"/>
+      <Unknown index="1975" dependencies="21 22"/>
+      <Unknown index="1976" dependencies="21 22"/>
+      <Unknown index="1977" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1978" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1979" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1980" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1981" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1982" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1983" dependencies="21"/>
+      <Unknown index="1984" dependencies="21"/>
+      <Unknown index="1985" dependencies="21"/>
+      <Unknown index="1986" dependencies="21"/>
+      <Unknown index="1987" dependencies="21"/>
+      <Unknown index="1988" dependencies="21"/>
+      <Unknown index="1989" dependencies="21"/>
+      <Unknown index="1990" dependencies="21 22"/>
+      <Unknown index="1991" dependencies="21 22"/>
+      <Unknown index="1992" dependencies="21 22"/>
+      <Unknown index="1993" dependencies="21 22"/>
+      <Unknown index="1994" dependencies="21 22"/>
+      <Unknown index="1995" dependencies="21 22"/>
+      <Unknown index="1996" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1997" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1998" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="1999" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2000" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2001" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2002" dependencies="21"/>
+      <Unknown index="2003" dependencies="21"/>
+      <Unknown index="2004" dependencies="21"/>
+      <Unknown index="2005" dependencies="21"/>
+      <Unknown index="2006" dependencies="21"/>
+      <Unknown index="2007" dependencies="21"/>
+      <Unknown index="2008" dependencies="21"/>
+      <Unknown index="2009" dependencies="21 22"/>
+      <Unknown index="2010" dependencies="21 22"/>
+      <Unknown index="2011" dependencies="21 22"/>
+      <Unknown index="2012" dependencies="21 22"/>
+      <Unknown index="2013" dependencies="21 22"/>
+      <Unknown index="2014" dependencies="21 22"/>
+      <Unknown index="2015" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2016" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2017" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2018" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2019" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2020" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2021" dependencies="21"/>
+      <Unknown index="2022" dependencies="21"/>
+      <Unknown index="2023" dependencies="21"/>
+      <Unknown index="2024" dependencies="21"/>
+      <Unknown index="2025" dependencies="21"/>
+      <Unknown index="2026" dependencies="21"/>
+      <Unknown index="2027" dependencies="21"/>
+      <Unknown index="2028" dependencies="21 22"/>
+      <Unknown index="2029" dependencies="21 22"/>
+      <Unknown index="2030" dependencies="21 22"/>
+      <Unknown index="2031" dependencies="21 22"/>
+      <Unknown index="2032" dependencies="21 22"/>
+      <Unknown index="2033" dependencies="21 22"/>
+      <Unknown index="2034" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2035" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2036" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2037" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2038" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2039" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2040" dependencies="21"/>
+      <Unknown index="2041" dependencies="21"/>
+      <Unknown index="2042" dependencies="21"/>
+      <Unknown index="2043" dependencies="21"/>
+      <Unknown index="2044" dependencies="21"/>
+      <Unknown index="2045" dependencies="21"/>
+      <Unknown index="2046" dependencies="21"/>
+      <Unknown index="2047" dependencies="21 22"/>
+      <Unknown index="2048" dependencies="21 22"/>
+      <Unknown index="2049" dependencies="21 22"/>
+      <Unknown index="2050" dependencies="21 22"/>
+      <Unknown index="2051" dependencies="21 22"/>
+      <Unknown index="2052" dependencies="21 22"/>
+      <Unknown index="2053" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2054" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2055" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2056" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2057" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2058" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2059" dependencies="21"/>
+      <Unknown index="2060" dependencies="21"/>
+      <Unknown index="2061" dependencies="21"/>
+      <Unknown index="2062" dependencies="21"/>
+      <Unknown index="2063" dependencies="21"/>
+      <Unknown index="2064" dependencies="21"/>
+      <Unknown index="2065" dependencies="21"/>
+      <Unknown index="2066" dependencies="21 22"/>
+      <Unknown index="2067" dependencies="21 22"/>
+      <Unknown index="2068" dependencies="21 22"/>
+      <Unknown index="2069" dependencies="21 22"/>
+      <Unknown index="2070" dependencies="21 22"/>
+      <Unknown index="2071" dependencies="21 22"/>
+      <Unknown index="2072" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2073" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2074" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2075" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2076" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2077" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2078" dependencies="21"/>
+      <Unknown index="2079" dependencies="21"/>
+      <Unknown index="2080" dependencies="21"/>
+      <Unknown index="2081" dependencies="21"/>
+      <Unknown index="2082" dependencies="21"/>
+      <Unknown index="2083" dependencies="21"/>
+      <Unknown index="2084" dependencies="21"/>
+      <Unknown index="2085" dependencies="21 22"/>
+      <Unknown index="2086" dependencies="21 22"/>
+      <Unknown index="2087" dependencies="21 22"/>
+      <Unknown index="2088" dependencies="21 22"/>
+      <Unknown index="2089" dependencies="21 22"/>
+      <Unknown index="2090" dependencies="21 22"/>
+      <Unknown index="2091" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2092" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2093" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2094" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2095" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2096" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2097" dependencies="21"/>
+      <Unknown index="2098" dependencies="21"/>
+      <Unknown index="2099" dependencies="21"/>
+      <Unknown index="2100" dependencies="21"/>
+      <Unknown index="2101" dependencies="21"/>
+      <Unknown index="2102" dependencies="21"/>
+      <Unknown index="2103" dependencies="21"/>
+      <Unknown index="2104" dependencies="21 22"/>
+      <Unknown index="2105" dependencies="21 22"/>
+      <Unknown index="2106" dependencies="21 22"/>
+      <Unknown index="2107" dependencies="21 22"/>
+      <Unknown index="2108" dependencies="21 22"/>
+      <Unknown index="2109" dependencies="21 22"/>
+      <Unknown index="2110" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2111" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2112" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2113" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2114" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2115" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2116" dependencies="21"/>
+      <Unknown index="2117" dependencies="21"/>
+      <Unknown index="2118" dependencies="21"/>
+      <Unknown index="2119" dependencies="21"/>
+      <Unknown index="2120" dependencies="21"/>
+      <Unknown index="2121" dependencies="21"/>
+      <Unknown index="2122" dependencies="21"/>
+      <Unknown index="2123" dependencies="21 22"/>
+      <Unknown index="2124" dependencies="21 22"/>
+      <Unknown index="2125" dependencies="21 22"/>
+      <Unknown index="2126" dependencies="21 22"/>
+      <Unknown index="2127" dependencies="21 22"/>
+      <Unknown index="2128" dependencies="21 22"/>
+      <Unknown index="2129" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2130" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2131" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2132" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2133" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2134" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2135" dependencies="21"/>
+      <Unknown index="2136" dependencies="21"/>
+      <Unknown index="2137" dependencies="21"/>
+      <Unknown index="2138" dependencies="21"/>
+      <Unknown index="2139" dependencies="21"/>
+      <Unknown index="2140" dependencies="21"/>
+      <Unknown index="2141" dependencies="21"/>
+      <Unknown index="2142" dependencies="21 22"/>
+      <Unknown index="2143" dependencies="21 22"/>
+      <Unknown index="2144" dependencies="21 22"/>
+      <Unknown index="2145" dependencies="21 22"/>
+      <Unknown index="2146" dependencies="21 22"/>
+      <Unknown index="2147" dependencies="21 22"/>
+      <Unknown index="2148" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2149" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2150" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2151" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2152" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2153" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2154" dependencies="21"/>
+      <Unknown index="2155" dependencies="21"/>
+      <Unknown index="2156" dependencies="21"/>
+      <Unknown index="2157" dependencies="21"/>
+      <Unknown index="2158" dependencies="21"/>
+      <Unknown index="2159" dependencies="21"/>
+      <Unknown index="2160" dependencies="21"/>
+      <Unknown index="2161" dependencies="21 22"/>
+      <Unknown index="2162" dependencies="21 22"/>
+      <Unknown index="2163" dependencies="21 22"/>
+      <Unknown index="2164" dependencies="21 22"/>
+      <Unknown index="2165" dependencies="21 22"/>
+      <Unknown index="2166" dependencies="21 22"/>
+      <Unknown index="2167" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2168" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2169" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2170" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2171" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2172" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2173" dependencies="21"/>
+      <Unknown index="2174" dependencies="21"/>
+      <Unknown index="2175" dependencies="21"/>
+      <Unknown index="2176" dependencies="21"/>
+      <Unknown index="2177" dependencies="21"/>
+      <Unknown index="2178" dependencies="21"/>
+      <Unknown index="2179" dependencies="21"/>
+      <Unknown index="2180" dependencies="21 22"/>
+      <Unknown index="2181" dependencies="21 22"/>
+      <Unknown index="2182" dependencies="21 22"/>
+      <Unknown index="2183" dependencies="21 22"/>
+      <Unknown index="2184" dependencies="21 22"/>
+      <Unknown index="2185" dependencies="21 22"/>
+      <Unknown index="2186" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2187" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2188" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2189" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2190" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2191" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2192" dependencies="21"/>
+      <Unknown index="2193" dependencies="21"/>
+      <Unknown index="2194" dependencies="21"/>
+      <Unknown index="2195" dependencies="21"/>
+      <Unknown index="2196" dependencies="21"/>
+      <Unknown index="2197" dependencies="21"/>
+      <Unknown index="2198" dependencies="21"/>
+      <Unknown index="2199" dependencies="21 22"/>
+      <Unknown index="2200" dependencies="21 22"/>
+      <Unknown index="2201" dependencies="21 22"/>
+      <Unknown index="2202" dependencies="21 22"/>
+      <Unknown index="2203" dependencies="21 22"/>
+      <Unknown index="2204" dependencies="21 22"/>
+      <Unknown index="2205" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2206" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2207" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2208" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2209" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2210" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2211" dependencies="21"/>
+      <Unknown index="2212" dependencies="21"/>
+      <Unknown index="2213" dependencies="21"/>
+      <Unknown index="2214" dependencies="21"/>
+      <Unknown index="2215" dependencies="21"/>
+      <Unknown index="2216" dependencies="21"/>
+      <Unknown index="2217" dependencies="21"/>
+      <Unknown index="2218" dependencies="21 22"/>
+      <Unknown index="2219" dependencies="21 22"/>
+      <Unknown index="2220" dependencies="21 22"/>
+      <Unknown index="2221" dependencies="21 22"/>
+      <Unknown index="2222" dependencies="21 22"/>
+      <Unknown index="2223" dependencies="21 22"/>
+      <Unknown index="2224" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2225" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2226" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2227" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2228" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2229" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2230" dependencies="21"/>
+      <Unknown index="2231" dependencies="21"/>
+      <Unknown index="2232" dependencies="21"/>
+      <Unknown index="2233" dependencies="21"/>
+      <Unknown index="2234" dependencies="21"/>
+      <Unknown index="2235" dependencies="21"/>
+      <Unknown index="2236" dependencies="21"/>
+      <Unknown index="2237" dependencies="21 22"/>
+      <Unknown index="2238" dependencies="21 22"/>
+      <Unknown index="2239" dependencies="21 22"/>
+      <Unknown index="2240" dependencies="21 22"/>
+      <Unknown index="2241" dependencies="21 22"/>
+      <Unknown index="2242" dependencies="21 22"/>
+      <Unknown index="2243" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2244" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2245" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2246" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2247" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2248" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2249" dependencies="21"/>
+      <Unknown index="2250" dependencies="21"/>
+      <Unknown index="2251" dependencies="21"/>
+      <Unknown index="2252" dependencies="21"/>
+      <Unknown index="2253" dependencies="21"/>
+      <Unknown index="2254" dependencies="21"/>
+      <Unknown index="2255" dependencies="21"/>
+      <Unknown index="2256" dependencies="21 22"/>
+      <Unknown index="2257" dependencies="21 22"/>
+      <Unknown index="2258" dependencies="21 22"/>
+      <Unknown index="2259" dependencies="21 22"/>
+      <Unknown index="2260" dependencies="21 22"/>
+      <Unknown index="2261" dependencies="21 22"/>
+      <Unknown index="2262" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2263" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2264" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2265" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2266" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2267" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2268" dependencies="21"/>
+      <Unknown index="2269" dependencies="21"/>
+      <Unknown index="2270" dependencies="21"/>
+      <Unknown index="2271" dependencies="21"/>
+      <Unknown index="2272" dependencies="21"/>
+      <Unknown index="2273" dependencies="21"/>
+      <Unknown index="2274" dependencies="21"/>
+      <Unknown index="2275" dependencies="21 22"/>
+      <Unknown index="2276" dependencies="21 22"/>
+      <Unknown index="2277" dependencies="21 22"/>
+      <Unknown index="2278" dependencies="21 22"/>
+      <Unknown index="2279" dependencies="21 22"/>
+      <Unknown index="2280" dependencies="21 22"/>
+      <Unknown index="2281" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2282" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2283" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2284" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2285" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2286" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2287" dependencies="21"/>
+      <Unknown index="2288" dependencies="21"/>
+      <Unknown index="2289" dependencies="21"/>
+      <Unknown index="2290" dependencies="21"/>
+      <Unknown index="2291" dependencies="21"/>
+      <Unknown index="2292" dependencies="21"/>
+      <Unknown index="2293" dependencies="21"/>
+      <Unknown index="2294" dependencies="21 22"/>
+      <Unknown index="2295" dependencies="21 22"/>
+      <Unknown index="2296" dependencies="21 22"/>
+      <Unknown index="2297" dependencies="21 22"/>
+      <Unknown index="2298" dependencies="21 22"/>
+      <Unknown index="2299" dependencies="21 22"/>
+      <Unknown index="2300" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2301" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2302" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2303" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2304" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2305" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2306" dependencies="21"/>
+      <Unknown index="2307" dependencies="21"/>
+      <Unknown index="2308" dependencies="21"/>
+      <Unknown index="2309" dependencies="21"/>
+      <Unknown index="2310" dependencies="21"/>
+      <Unknown index="2311" dependencies="21"/>
+      <Unknown index="2312" dependencies="21"/>
+      <Unknown index="2313" dependencies="21 22"/>
+      <Unknown index="2314" dependencies="21 22"/>
+      <Unknown index="2315" dependencies="21 22"/>
+      <Unknown index="2316" dependencies="21 22"/>
+      <Unknown index="2317" dependencies="21 22"/>
+      <Unknown index="2318" dependencies="21 22"/>
+      <Unknown index="2319" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2320" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2321" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2322" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2323" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2324" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2325" dependencies="21"/>
+      <Unknown index="2326" dependencies="21"/>
+      <Unknown index="2327" dependencies="21"/>
+      <Unknown index="2328" dependencies="21"/>
+      <Unknown index="2329" dependencies="21"/>
+      <Unknown index="2330" dependencies="21"/>
+      <Unknown index="2331" dependencies="21"/>
+      <Unknown index="2332" dependencies="21 22"/>
+      <Unknown index="2333" dependencies="21 22"/>
+      <Unknown index="2334" dependencies="21 22"/>
+      <Unknown index="2335" dependencies="21 22"/>
+      <Unknown index="2336" dependencies="21 22"/>
+      <Unknown index="2337" dependencies="21 22"/>
+      <Unknown index="2338" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2339" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2340" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2341" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2342" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2343" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2344" dependencies="21"/>
+      <Unknown index="2345" dependencies="21"/>
+      <Unknown index="2346" dependencies="21"/>
+      <Unknown index="2347" dependencies="21"/>
+      <Unknown index="2348" dependencies="21"/>
+      <Unknown index="2349" dependencies="21"/>
+      <Unknown index="2350" dependencies="21"/>
+      <Unknown index="2351" dependencies="21 22"/>
+      <Unknown index="2352" dependencies="21 22"/>
+      <Unknown index="2353" dependencies="21 22"/>
+      <Unknown index="2354" dependencies="21 22"/>
+      <Unknown index="2355" dependencies="21 22"/>
+      <Unknown index="2356" dependencies="21 22"/>
+      <Unknown index="2357" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2358" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2359" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2360" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2361" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2362" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2363" dependencies="21"/>
+      <Unknown index="2364" dependencies="21"/>
+      <Unknown index="2365" dependencies="21"/>
+      <Unknown index="2366" dependencies="21"/>
+      <Unknown index="2367" dependencies="21"/>
+      <Unknown index="2368" dependencies="21"/>
+      <Unknown index="2369" dependencies="21"/>
+      <Unknown index="2370" dependencies="21 22"/>
+      <Unknown index="2371" dependencies="21 22"/>
+      <Unknown index="2372" dependencies="21 22"/>
+      <Unknown index="2373" dependencies="21 22"/>
+      <Unknown index="2374" dependencies="21 22"/>
+      <Unknown index="2375" dependencies="21 22"/>
+      <Unknown index="2376" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2377" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2378" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2379" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2380" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2381" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2382" dependencies="21"/>
+      <Unknown index="2383" dependencies="21"/>
+      <Unknown index="2384" dependencies="21"/>
+      <Unknown index="2385" dependencies="21"/>
+      <Unknown index="2386" dependencies="21"/>
+      <Unknown index="2387" dependencies="21"/>
+      <Unknown index="2388" dependencies="21"/>
+      <Unknown index="2389" dependencies="21 22"/>
+      <Unknown index="2390" dependencies="21 22"/>
+      <Unknown index="2391" dependencies="21 22"/>
+      <Unknown index="2392" dependencies="21 22"/>
+      <Unknown index="2393" dependencies="21 22"/>
+      <Unknown index="2394" dependencies="21 22"/>
+      <Unknown index="2395" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2396" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2397" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2398" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2399" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2400" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2401" dependencies="21"/>
+      <Unknown index="2402" dependencies="21"/>
+      <Unknown index="2403" dependencies="21"/>
+      <Unknown index="2404" dependencies="21"/>
+      <Unknown index="2405" dependencies="21"/>
+      <Unknown index="2406" dependencies="21"/>
+      <Unknown index="2407" dependencies="21"/>
+      <Unknown index="2408" dependencies="21 22"/>
+      <Unknown index="2409" dependencies="21 22"/>
+      <Unknown index="2410" dependencies="21 22"/>
+      <Unknown index="2411" dependencies="21 22"/>
+      <Unknown index="2412" dependencies="21 22"/>
+      <Unknown index="2413" dependencies="21 22"/>
+      <Unknown index="2414" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2415" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2416" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2417" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2418" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2419" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2420" dependencies="21"/>
+      <Unknown index="2421" dependencies="21"/>
+      <Unknown index="2422" dependencies="21"/>
+      <Unknown index="2423" dependencies="21"/>
+      <Unknown index="2424" dependencies="21"/>
+      <Unknown index="2425" dependencies="21"/>
+      <Unknown index="2426" dependencies="21"/>
+      <Unknown index="2427" dependencies="21 22"/>
+      <Unknown index="2428" dependencies="21 22"/>
+      <Unknown index="2429" dependencies="21 22"/>
+      <Unknown index="2430" dependencies="21 22"/>
+      <Unknown index="2431" dependencies="21 22"/>
+      <Unknown index="2432" dependencies="21 22"/>
+      <Unknown index="2433" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2434" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2435" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2436" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2437" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2438" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2439" dependencies="21"/>
+      <Unknown index="2440" dependencies="21"/>
+      <Unknown index="2441" dependencies="21"/>
+      <Unknown index="2442" dependencies="21"/>
+      <Unknown index="2443" dependencies="21"/>
+      <Unknown index="2444" dependencies="21"/>
+      <Unknown index="2445" dependencies="21"/>
+      <Unknown index="2446" dependencies="21 22"/>
+      <Unknown index="2447" dependencies="21 22"/>
+      <Unknown index="2448" dependencies="21 22"/>
+      <Unknown index="2449" dependencies="21 22"/>
+      <Unknown index="2450" dependencies="21 22"/>
+      <Unknown index="2451" dependencies="21 22"/>
+      <Unknown index="2452" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2453" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2454" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2455" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2456" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2457" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2458" dependencies="21"/>
+      <Unknown index="2459" dependencies="21"/>
+      <Unknown index="2460" dependencies="21"/>
+      <Unknown index="2461" dependencies="21"/>
+      <Unknown index="2462" dependencies="21"/>
+      <Unknown index="2463" dependencies="21"/>
+      <Unknown index="2464" dependencies="21"/>
+      <Unknown index="2465" dependencies="21 22"/>
+      <Unknown index="2466" dependencies="21 22"/>
+      <Unknown index="2467" dependencies="21 22"/>
+      <Unknown index="2468" dependencies="21 22"/>
+      <Unknown index="2469" dependencies="21 22"/>
+      <Unknown index="2470" dependencies="21 22"/>
+      <Unknown index="2471" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2472" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2473" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2474" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2475" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2476" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2477" dependencies="21"/>
+      <Unknown index="2478" dependencies="21"/>
+      <Unknown index="2479" dependencies="21"/>
+      <Unknown index="2480" dependencies="21"/>
+      <Unknown index="2481" dependencies="21"/>
+      <Unknown index="2482" dependencies="21"/>
+      <Unknown index="2483" dependencies="21"/>
+      <Unknown index="2484" dependencies="21 22"/>
+      <Unknown index="2485" dependencies="21 22"/>
+      <Unknown index="2486" dependencies="21 22"/>
+      <Unknown index="2487" dependencies="21 22"/>
+      <Unknown index="2488" dependencies="21 22"/>
+      <Unknown index="2489" dependencies="21 22"/>
+      <Unknown index="2490" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2491" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2492" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2493" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2494" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2495" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2496" dependencies="21"/>
+      <Unknown index="2497" dependencies="21"/>
+      <Unknown index="2498" dependencies="21"/>
+      <Unknown index="2499" dependencies="21"/>
+      <Unknown index="2500" dependencies="21"/>
+      <Unknown index="2501" dependencies="21"/>
+      <Unknown index="2502" dependencies="21"/>
+      <Unknown index="2503" dependencies="21 22"/>
+      <Unknown index="2504" dependencies="21 22"/>
+      <Unknown index="2505" dependencies="21 22"/>
+      <Unknown index="2506" dependencies="21 22"/>
+      <Unknown index="2507" dependencies="21 22"/>
+      <Unknown index="2508" dependencies="21 22"/>
+      <Unknown index="2509" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2510" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2511" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2512" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2513" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2514" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2515" dependencies="21"/>
+      <Unknown index="2516" dependencies="21"/>
+      <Unknown index="2517" dependencies="21"/>
+      <Unknown index="2518" dependencies="21"/>
+      <Unknown index="2519" dependencies="21"/>
+      <Unknown index="2520" dependencies="21"/>
+      <Unknown index="2521" dependencies="21"/>
+      <Unknown index="2522" dependencies="21 22"/>
+      <Unknown index="2523" dependencies="21 22"/>
+      <Unknown index="2524" dependencies="21 22"/>
+      <Unknown index="2525" dependencies="21 22"/>
+      <Unknown index="2526" dependencies="21 22"/>
+      <Unknown index="2527" dependencies="21 22"/>
+      <Unknown index="2528" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2529" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2530" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2531" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2532" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2533" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2534" dependencies="21"/>
+      <Unknown index="2535" dependencies="21"/>
+      <Unknown index="2536" dependencies="21"/>
+      <Unknown index="2537" dependencies="21"/>
+      <Unknown index="2538" dependencies="21"/>
+      <Unknown index="2539" dependencies="21"/>
+      <Unknown index="2540" dependencies="21"/>
+      <Unknown index="2541" dependencies="21 22"/>
+      <Unknown index="2542" dependencies="21 22"/>
+      <Unknown index="2543" dependencies="21 22"/>
+      <Unknown index="2544" dependencies="21 22"/>
+      <Unknown index="2545" dependencies="21 22"/>
+      <Unknown index="2546" dependencies="21 22"/>
+      <Unknown index="2547" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2548" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2549" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2550" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2551" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2552" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2553" dependencies="21"/>
+      <Unknown index="2554" dependencies="21"/>
+      <Unknown index="2555" dependencies="21"/>
+      <Unknown index="2556" dependencies="21"/>
+      <Unknown index="2557" dependencies="21"/>
+      <Unknown index="2558" dependencies="21"/>
+      <Unknown index="2559" dependencies="21"/>
+      <Unknown index="2560" dependencies="21 22"/>
+      <Unknown index="2561" dependencies="21 22"/>
+      <Unknown index="2562" dependencies="21 22"/>
+      <Unknown index="2563" dependencies="21 22"/>
+      <Unknown index="2564" dependencies="21 22"/>
+      <Unknown index="2565" dependencies="21 22"/>
+      <Unknown index="2566" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2567" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2568" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2569" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2570" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2571" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2572" dependencies="21"/>
+      <Unknown index="2573" dependencies="21"/>
+      <Unknown index="2574" dependencies="21"/>
+      <Unknown index="2575" dependencies="21"/>
+      <Unknown index="2576" dependencies="21"/>
+      <Unknown index="2577" dependencies="21"/>
+      <Unknown index="2578" dependencies="21"/>
+      <Unknown index="2579" dependencies="21 22"/>
+      <Unknown index="2580" dependencies="21 22"/>
+      <Unknown index="2581" dependencies="21 22"/>
+      <Unknown index="2582" dependencies="21 22"/>
+      <Unknown index="2583" dependencies="21 22"/>
+      <Unknown index="2584" dependencies="21 22"/>
+      <Unknown index="2585" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2586" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2587" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2588" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2589" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2590" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2591" dependencies="21"/>
+      <Unknown index="2592" dependencies="21"/>
+      <Unknown index="2593" dependencies="21"/>
+      <Unknown index="2594" dependencies="21"/>
+      <Unknown index="2595" dependencies="21"/>
+      <Unknown index="2596" dependencies="21"/>
+      <Unknown index="2597" dependencies="21"/>
+      <Unknown index="2598" dependencies="21 22"/>
+      <Unknown index="2599" dependencies="21 22"/>
+      <Unknown index="2600" dependencies="21 22"/>
+      <Unknown index="2601" dependencies="21 22"/>
+      <Unknown index="2602" dependencies="21 22"/>
+      <Unknown index="2603" dependencies="21 22"/>
+      <Unknown index="2604" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2605" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2606" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2607" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2608" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2609" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2610" dependencies="21"/>
+      <Unknown index="2611" dependencies="21"/>
+      <Unknown index="2612" dependencies="21"/>
+      <Unknown index="2613" dependencies="21"/>
+      <Unknown index="2614" dependencies="21"/>
+      <Unknown index="2615" dependencies="21"/>
+      <Unknown index="2616" dependencies="21"/>
+      <Unknown index="2617" dependencies="21 22"/>
+      <Unknown index="2618" dependencies="21 22"/>
+      <Unknown index="2619" dependencies="21 22"/>
+      <Unknown index="2620" dependencies="21 22"/>
+      <Unknown index="2621" dependencies="21 22"/>
+      <Unknown index="2622" dependencies="21 22"/>
+      <Unknown index="2623" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2624" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2625" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2626" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2627" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2628" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2629" dependencies="21"/>
+      <Unknown index="2630" dependencies="21"/>
+      <Unknown index="2631" dependencies="21"/>
+      <Unknown index="2632" dependencies="21"/>
+      <Unknown index="2633" dependencies="21"/>
+      <Unknown index="2634" dependencies="21"/>
+      <Unknown index="2635" dependencies="21"/>
+      <Unknown index="2636" dependencies="21 22"/>
+      <Unknown index="2637" dependencies="21 22"/>
+      <Unknown index="2638" dependencies="21 22"/>
+      <Unknown index="2639" dependencies="21 22"/>
+      <Unknown index="2640" dependencies="21 22"/>
+      <Unknown index="2641" dependencies="21 22"/>
+      <Unknown index="2642" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2643" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2644" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2645" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2646" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2647" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2648" dependencies="21"/>
+      <Unknown index="2649" dependencies="21"/>
+      <Unknown index="2650" dependencies="21"/>
+      <Unknown index="2651" dependencies="21"/>
+      <Unknown index="2652" dependencies="21"/>
+      <Unknown index="2653" dependencies="21"/>
+      <Unknown index="2654" dependencies="21"/>
+      <Unknown index="2655" dependencies="21 22"/>
+      <Unknown index="2656" dependencies="21 22"/>
+      <Unknown index="2657" dependencies="21 22"/>
+      <Unknown index="2658" dependencies="21 22"/>
+      <Unknown index="2659" dependencies="21 22"/>
+      <Unknown index="2660" dependencies="21 22"/>
+      <Unknown index="2661" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2662" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2663" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2664" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2665" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2666" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2667" dependencies="21"/>
+      <Unknown index="2668" dependencies="21"/>
+      <Unknown index="2669" dependencies="21"/>
+      <Unknown index="2670" dependencies="21"/>
+      <Unknown index="2671" dependencies="21"/>
+      <Unknown index="2672" dependencies="21"/>
+      <Unknown index="2673" dependencies="21"/>
+      <Unknown index="2674" dependencies="21 22"/>
+      <Unknown index="2675" dependencies="21 22"/>
+      <Unknown index="2676" dependencies="21 22"/>
+      <Unknown index="2677" dependencies="21 22"/>
+      <Unknown index="2678" dependencies="21 22"/>
+      <Unknown index="2679" dependencies="21 22"/>
+      <Unknown index="2680" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2681" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2682" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2683" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2684" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2685" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2686" dependencies="21"/>
+      <Unknown index="2687" dependencies="21"/>
+      <Unknown index="2688" dependencies="21"/>
+      <Unknown index="2689" dependencies="21"/>
+      <Unknown index="2690" dependencies="21"/>
+      <Unknown index="2691" dependencies="21"/>
+      <Unknown index="2692" dependencies="21"/>
+      <Unknown index="2693" dependencies="21 22"/>
+      <Unknown index="2694" dependencies="21 22"/>
+      <Unknown index="2695" dependencies="21 22"/>
+      <Unknown index="2696" dependencies="21 22"/>
+      <Unknown index="2697" dependencies="21 22"/>
+      <Unknown index="2698" dependencies="21 22"/>
+      <Unknown index="2699" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2700" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2701" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2702" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2703" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2704" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2705" dependencies="21"/>
+      <Unknown index="2706" dependencies="21"/>
+      <Unknown index="2707" dependencies="21"/>
+      <Unknown index="2708" dependencies="21"/>
+      <Unknown index="2709" dependencies="21"/>
+      <Unknown index="2710" dependencies="21"/>
+      <Unknown index="2711" dependencies="21"/>
+      <Unknown index="2712" dependencies="21 22"/>
+      <Unknown index="2713" dependencies="21 22"/>
+      <Unknown index="2714" dependencies="21 22"/>
+      <Unknown index="2715" dependencies="21 22"/>
+      <Unknown index="2716" dependencies="21 22"/>
+      <Unknown index="2717" dependencies="21 22"/>
+      <Unknown index="2718" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2719" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2720" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2721" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2722" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2723" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2724" dependencies="21"/>
+      <Unknown index="2725" dependencies="21"/>
+      <Unknown index="2726" dependencies="21"/>
+      <Unknown index="2727" dependencies="21"/>
+      <Unknown index="2728" dependencies="21"/>
+      <Unknown index="2729" dependencies="21"/>
+      <Unknown index="2730" dependencies="21"/>
+      <Unknown index="2731" dependencies="21 22"/>
+      <Unknown index="2732" dependencies="21 22"/>
+      <Unknown index="2733" dependencies="21 22"/>
+      <Unknown index="2734" dependencies="21 22"/>
+      <Unknown index="2735" dependencies="21 22"/>
+      <Unknown index="2736" dependencies="21 22"/>
+      <Unknown index="2737" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2738" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2739" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2740" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2741" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2742" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2743" dependencies="21"/>
+      <Unknown index="2744" dependencies="21"/>
+      <Unknown index="2745" dependencies="21"/>
+      <Unknown index="2746" dependencies="21"/>
+      <Unknown index="2747" dependencies="21"/>
+      <Unknown index="2748" dependencies="21"/>
+      <Unknown index="2749" dependencies="21"/>
+      <Unknown index="2750" dependencies="21 22"/>
+      <Unknown index="2751" dependencies="21 22"/>
+      <Unknown index="2752" dependencies="21 22"/>
+      <Unknown index="2753" dependencies="21 22"/>
+      <Unknown index="2754" dependencies="21 22"/>
+      <Unknown index="2755" dependencies="21 22"/>
+      <Unknown index="2756" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2757" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2758" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2759" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2760" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2761" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2762" dependencies="21"/>
+      <Unknown index="2763" dependencies="21"/>
+      <Unknown index="2764" dependencies="21"/>
+      <Unknown index="2765" dependencies="21"/>
+      <Unknown index="2766" dependencies="21"/>
+      <Unknown index="2767" dependencies="21"/>
+      <Unknown index="2768" dependencies="21"/>
+      <Unknown index="2769" dependencies="21 22"/>
+      <Unknown index="2770" dependencies="21 22"/>
+      <Unknown index="2771" dependencies="21 22"/>
+      <Unknown index="2772" dependencies="21 22"/>
+      <Unknown index="2773" dependencies="21 22"/>
+      <Unknown index="2774" dependencies="21 22"/>
+      <Unknown index="2775" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2776" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2777" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2778" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2779" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2780" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2781" dependencies="21"/>
+      <Unknown index="2782" dependencies="21"/>
+      <Unknown index="2783" dependencies="21"/>
+      <Unknown index="2784" dependencies="21"/>
+      <Unknown index="2785" dependencies="21"/>
+      <Unknown index="2786" dependencies="21"/>
+      <Unknown index="2787" dependencies="21"/>
+      <Unknown index="2788" dependencies="21 22"/>
+      <Unknown index="2789" dependencies="21 22"/>
+      <Unknown index="2790" dependencies="21 22"/>
+      <Unknown index="2791" dependencies="21 22"/>
+      <Unknown index="2792" dependencies="21 22"/>
+      <Unknown index="2793" dependencies="21 22"/>
+      <Unknown index="2794" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2795" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2796" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2797" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2798" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2799" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2800" dependencies="21"/>
+      <Unknown index="2801" dependencies="21"/>
+      <Unknown index="2802" dependencies="21"/>
+      <Unknown index="2803" dependencies="21"/>
+      <Unknown index="2804" dependencies="21"/>
+      <Unknown index="2805" dependencies="21"/>
+      <Unknown index="2806" dependencies="21"/>
+      <Unknown index="2807" dependencies="21 22"/>
+      <Unknown index="2808" dependencies="21 22"/>
+      <Unknown index="2809" dependencies="21 22"/>
+      <Unknown index="2810" dependencies="21 22"/>
+      <Unknown index="2811" dependencies="21 22"/>
+      <Unknown index="2812" dependencies="21 22"/>
+      <Unknown index="2813" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2814" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2815" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2816" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2817" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2818" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2819" dependencies="21"/>
+      <Unknown index="2820" dependencies="21"/>
+      <Unknown index="2821" dependencies="21"/>
+      <Unknown index="2822" dependencies="21"/>
+      <Unknown index="2823" dependencies="21"/>
+      <Unknown index="2824" dependencies="21"/>
+      <Unknown index="2825" dependencies="21"/>
+      <Unknown index="2826" dependencies="21 22"/>
+      <Unknown index="2827" dependencies="21 22"/>
+      <Unknown index="2828" dependencies="21 22"/>
+      <Unknown index="2829" dependencies="21 22"/>
+      <Unknown index="2830" dependencies="21 22"/>
+      <Unknown index="2831" dependencies="21 22"/>
+      <Unknown index="2832" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2833" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2834" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2835" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2836" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2837" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2838" dependencies="21"/>
+      <Unknown index="2839" dependencies="21"/>
+      <Unknown index="2840" dependencies="21"/>
+      <Unknown index="2841" dependencies="21"/>
+      <Unknown index="2842" dependencies="21"/>
+      <Unknown index="2843" dependencies="21"/>
+      <Unknown index="2844" dependencies="21"/>
+      <Unknown index="2845" dependencies="21 22"/>
+      <Unknown index="2846" dependencies="21 22"/>
+      <Unknown index="2847" dependencies="21 22"/>
+      <Unknown index="2848" dependencies="21 22"/>
+      <Unknown index="2849" dependencies="21 22"/>
+      <Unknown index="2850" dependencies="21 22"/>
+      <Unknown index="2851" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2852" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2853" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2854" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2855" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2856" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2857" dependencies="21"/>
+      <Unknown index="2858" dependencies="21"/>
+      <Unknown index="2859" dependencies="21"/>
+      <Unknown index="2860" dependencies="21"/>
+      <Unknown index="2861" dependencies="21"/>
+      <Unknown index="2862" dependencies="21"/>
+      <Unknown index="2863" dependencies="21"/>
+      <Unknown index="2864" dependencies="21 22"/>
+      <Unknown index="2865" dependencies="21 22"/>
+      <Unknown index="2866" dependencies="21 22"/>
+      <Unknown index="2867" dependencies="21 22"/>
+      <Unknown index="2868" dependencies="21 22"/>
+      <Unknown index="2869" dependencies="21 22"/>
+      <Unknown index="2870" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2871" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2872" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2873" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2874" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2875" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2876" dependencies="21"/>
+      <Unknown index="2877" dependencies="21"/>
+      <Unknown index="2878" dependencies="21"/>
+      <Unknown index="2879" dependencies="21"/>
+      <Unknown index="2880" dependencies="21"/>
+      <Unknown index="2881" dependencies="21"/>
+      <Unknown index="2882" dependencies="21"/>
+      <Unknown index="2883" dependencies="21 22"/>
+      <Unknown index="2884" dependencies="21 22"/>
+      <Unknown index="2885" dependencies="21 22"/>
+      <Unknown index="2886" dependencies="21 22"/>
+      <Unknown index="2887" dependencies="21 22"/>
+      <Unknown index="2888" dependencies="21 22"/>
+      <Unknown index="2889" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2890" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2891" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2892" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2893" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2894" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2895" dependencies="21"/>
+      <Unknown index="2896" dependencies="21"/>
+      <Unknown index="2897" dependencies="21"/>
+      <Unknown index="2898" dependencies="21"/>
+      <Unknown index="2899" dependencies="21"/>
+      <Unknown index="2900" dependencies="21"/>
+      <Unknown index="2901" dependencies="21"/>
+      <Unknown index="2902" dependencies="21 22"/>
+      <Unknown index="2903" dependencies="21 22"/>
+      <Unknown index="2904" dependencies="21 22"/>
+      <Unknown index="2905" dependencies="21 22"/>
+      <Unknown index="2906" dependencies="21 22"/>
+      <Unknown index="2907" dependencies="21 22"/>
+      <Unknown index="2908" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2909" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2910" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2911" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2912" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2913" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2914" dependencies="21"/>
+      <Unknown index="2915" dependencies="21"/>
+      <Unknown index="2916" dependencies="21"/>
+      <Unknown index="2917" dependencies="21"/>
+      <Unknown index="2918" dependencies="21"/>
+      <Unknown index="2919" dependencies="21"/>
+      <Unknown index="2920" dependencies="21"/>
+      <Unknown index="2921" dependencies="21 22"/>
+      <Unknown index="2922" dependencies="21 22"/>
+      <Unknown index="2923" dependencies="21 22"/>
+      <Unknown index="2924" dependencies="21 22"/>
+      <Unknown index="2925" dependencies="21 22"/>
+      <Unknown index="2926" dependencies="21 22"/>
+      <Unknown index="2927" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2928" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2929" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2930" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2931" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2932" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2933" dependencies="21"/>
+      <Unknown index="2934" dependencies="21"/>
+      <Unknown index="2935" dependencies="21"/>
+      <Unknown index="2936" dependencies="21"/>
+      <Unknown index="2937" dependencies="21"/>
+      <Unknown index="2938" dependencies="21"/>
+      <Unknown index="2939" dependencies="21"/>
+      <Unknown index="2940" dependencies="21 22"/>
+      <Unknown index="2941" dependencies="21 22"/>
+      <Unknown index="2942" dependencies="21 22"/>
+      <Unknown index="2943" dependencies="21 22"/>
+      <Unknown index="2944" dependencies="21 22"/>
+      <Unknown index="2945" dependencies="21 22"/>
+      <Unknown index="2946" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2947" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2948" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2949" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2950" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2951" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2952" dependencies="21"/>
+      <Unknown index="2953" dependencies="21"/>
+      <Unknown index="2954" dependencies="21"/>
+      <Unknown index="2955" dependencies="21"/>
+      <Unknown index="2956" dependencies="21"/>
+      <Unknown index="2957" dependencies="21"/>
+      <Unknown index="2958" dependencies="21"/>
+      <Unknown index="2959" dependencies="21 22"/>
+      <Unknown index="2960" dependencies="21 22"/>
+      <Unknown index="2961" dependencies="21 22"/>
+      <Unknown index="2962" dependencies="21 22"/>
+      <Unknown index="2963" dependencies="21 22"/>
+      <Unknown index="2964" dependencies="21 22"/>
+      <Unknown index="2965" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2966" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2967" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2968" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2969" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2970" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2971" dependencies="21"/>
+      <Unknown index="2972" dependencies="21"/>
+      <Unknown index="2973" dependencies="21"/>
+      <Unknown index="2974" dependencies="21"/>
+      <Unknown index="2975" dependencies="21"/>
+      <Unknown index="2976" dependencies="21"/>
+      <Unknown index="2977" dependencies="21"/>
+      <Unknown index="2978" dependencies="21 22"/>
+      <Unknown index="2979" dependencies="21 22"/>
+      <Unknown index="2980" dependencies="21 22"/>
+      <Unknown index="2981" dependencies="21 22"/>
+      <Unknown index="2982" dependencies="21 22"/>
+      <Unknown index="2983" dependencies="21 22"/>
+      <Unknown index="2984" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2985" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2986" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2987" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2988" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2989" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="2990" dependencies="21"/>
+      <Unknown index="2991" dependencies="21"/>
+      <Unknown index="2992" dependencies="21"/>
+      <Unknown index="2993" dependencies="21"/>
+      <Unknown index="2994" dependencies="21"/>
+      <Unknown index="2995" dependencies="21"/>
+      <Unknown index="2996" dependencies="21"/>
+      <Unknown index="2997" dependencies="21 22"/>
+      <Unknown index="2998" dependencies="21 22"/>
+      <Unknown index="2999" dependencies="21 22"/>
+      <Unknown index="3000" dependencies="21 22"/>
+      <Unknown index="3001" dependencies="21 22"/>
+      <Unknown index="3002" dependencies="21 22"/>
+      <Unknown index="3003" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3004" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3005" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3006" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3007" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3008" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3009" dependencies="21"/>
+      <Unknown index="3010" dependencies="21"/>
+      <Unknown index="3011" dependencies="21"/>
+      <Unknown index="3012" dependencies="21"/>
+      <Unknown index="3013" dependencies="21"/>
+      <Unknown index="3014" dependencies="21"/>
+      <Unknown index="3015" dependencies="21"/>
+      <Unknown index="3016" dependencies="21 22"/>
+      <Unknown index="3017" dependencies="21 22"/>
+      <Unknown index="3018" dependencies="21 22"/>
+      <Unknown index="3019" dependencies="21 22"/>
+      <Unknown index="3020" dependencies="21 22"/>
+      <Unknown index="3021" dependencies="21 22"/>
+      <Unknown index="3022" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3023" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3024" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3025" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3026" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3027" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3028" dependencies="21"/>
+      <Unknown index="3029" dependencies="21"/>
+      <Unknown index="3030" dependencies="21"/>
+      <Unknown index="3031" dependencies="21"/>
+      <Unknown index="3032" dependencies="21"/>
+      <Unknown index="3033" dependencies="21"/>
+      <Unknown index="3034" dependencies="21"/>
+      <Unknown index="3035" dependencies="21 22"/>
+      <Unknown index="3036" dependencies="21 22"/>
+      <Unknown index="3037" dependencies="21 22"/>
+      <Unknown index="3038" dependencies="21 22"/>
+      <Unknown index="3039" dependencies="21 22"/>
+      <Unknown index="3040" dependencies="21 22"/>
+      <Unknown index="3041" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3042" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3043" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3044" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3045" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3046" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3047" dependencies="21"/>
+      <Unknown index="3048" dependencies="21"/>
+      <Unknown index="3049" dependencies="21"/>
+      <Unknown index="3050" dependencies="21"/>
+      <Unknown index="3051" dependencies="21"/>
+      <Unknown index="3052" dependencies="21"/>
+      <Unknown index="3053" dependencies="21"/>
+      <Unknown index="3054" dependencies="21 22"/>
+      <Unknown index="3055" dependencies="21 22"/>
+      <Unknown index="3056" dependencies="21 22"/>
+      <Unknown index="3057" dependencies="21 22"/>
+      <Unknown index="3058" dependencies="21 22"/>
+      <Unknown index="3059" dependencies="21 22"/>
+      <Unknown index="3060" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3061" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3062" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3063" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3064" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3065" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3066" dependencies="21"/>
+      <Unknown index="3067" dependencies="21"/>
+      <Unknown index="3068" dependencies="21"/>
+      <Unknown index="3069" dependencies="21"/>
+      <Unknown index="3070" dependencies="21"/>
+      <Unknown index="3071" dependencies="21"/>
+      <Unknown index="3072" dependencies="21"/>
+      <Unknown index="3073" dependencies="21 22"/>
+      <Unknown index="3074" dependencies="21 22"/>
+      <Unknown index="3075" dependencies="21 22"/>
+      <Unknown index="3076" dependencies="21 22"/>
+      <Unknown index="3077" dependencies="21 22"/>
+      <Unknown index="3078" dependencies="21 22"/>
+      <Unknown index="3079" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3080" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3081" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3082" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3083" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3084" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3085" dependencies="21"/>
+      <Unknown index="3086" dependencies="21"/>
+      <Unknown index="3087" dependencies="21"/>
+      <Unknown index="3088" dependencies="21"/>
+      <Unknown index="3089" dependencies="21"/>
+      <Unknown index="3090" dependencies="21"/>
+      <Unknown index="3091" dependencies="21"/>
+      <Unknown index="3092" dependencies="21 22"/>
+      <Unknown index="3093" dependencies="21 22"/>
+      <Unknown index="3094" dependencies="21 22"/>
+      <Unknown index="3095" dependencies="21 22"/>
+      <Unknown index="3096" dependencies="21 22"/>
+      <Unknown index="3097" dependencies="21 22"/>
+      <Unknown index="3098" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3099" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3100" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3101" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3102" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3103" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3104" dependencies="21"/>
+      <Unknown index="3105" dependencies="21"/>
+      <Unknown index="3106" dependencies="21"/>
+      <Unknown index="3107" dependencies="21"/>
+      <Unknown index="3108" dependencies="21"/>
+      <Unknown index="3109" dependencies="21"/>
+      <Unknown index="3110" dependencies="21"/>
+      <Unknown index="3111" dependencies="21 22"/>
+      <Unknown index="3112" dependencies="21 22"/>
+      <Unknown index="3113" dependencies="21 22"/>
+      <Unknown index="3114" dependencies="21 22"/>
+      <Unknown index="3115" dependencies="21 22"/>
+      <Unknown index="3116" dependencies="21 22"/>
+      <Unknown index="3117" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3118" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3119" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3120" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3121" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3122" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3123" dependencies="21"/>
+      <Unknown index="3124" dependencies="21"/>
+      <Unknown index="3125" dependencies="21"/>
+      <Unknown index="3126" dependencies="21"/>
+      <Unknown index="3127" dependencies="21"/>
+      <Unknown index="3128" dependencies="21"/>
+      <Unknown index="3129" dependencies="21"/>
+      <Unknown index="3130" dependencies="21 22"/>
+      <Unknown index="3131" dependencies="21 22"/>
+      <Unknown index="3132" dependencies="21 22"/>
+      <Unknown index="3133" dependencies="21 22"/>
+      <Unknown index="3134" dependencies="21 22"/>
+      <Unknown index="3135" dependencies="21 22"/>
+      <Unknown index="3136" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3137" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3138" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3139" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3140" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3141" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3142" dependencies="21"/>
+      <Unknown index="3143" dependencies="21"/>
+      <Unknown index="3144" dependencies="21"/>
+      <Unknown index="3145" dependencies="21"/>
+      <Unknown index="3146" dependencies="21"/>
+      <Unknown index="3147" dependencies="21"/>
+      <Unknown index="3148" dependencies="21"/>
+      <Unknown index="3149" dependencies="21 22"/>
+      <Unknown index="3150" dependencies="21 22"/>
+      <Unknown index="3151" dependencies="21 22"/>
+      <Unknown index="3152" dependencies="21 22"/>
+      <Unknown index="3153" dependencies="21 22"/>
+      <Unknown index="3154" dependencies="21 22"/>
+      <Unknown index="3155" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3156" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3157" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3158" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3159" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3160" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3161" dependencies="21"/>
+      <Unknown index="3162" dependencies="21"/>
+      <Unknown index="3163" dependencies="21"/>
+      <Unknown index="3164" dependencies="21"/>
+      <Unknown index="3165" dependencies="21"/>
+      <Unknown index="3166" dependencies="21"/>
+      <Unknown index="3167" dependencies="21"/>
+      <Unknown index="3168" dependencies="21 22"/>
+      <Unknown index="3169" dependencies="21 22"/>
+      <Unknown index="3170" dependencies="21 22"/>
+      <Unknown index="3171" dependencies="21 22"/>
+      <Unknown index="3172" dependencies="21 22"/>
+      <Unknown index="3173" dependencies="21 22"/>
+      <Unknown index="3174" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3175" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3176" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3177" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3178" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3179" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3180" dependencies="21"/>
+      <Unknown index="3181" dependencies="21"/>
+      <Unknown index="3182" dependencies="21"/>
+      <Unknown index="3183" dependencies="21"/>
+      <Unknown index="3184" dependencies="21"/>
+      <Unknown index="3185" dependencies="21"/>
+      <Unknown index="3186" dependencies="21"/>
+      <Unknown index="3187" dependencies="21 22"/>
+      <Unknown index="3188" dependencies="21 22"/>
+      <Unknown index="3189" dependencies="21 22"/>
+      <Unknown index="3190" dependencies="21 22"/>
+      <Unknown index="3191" dependencies="21 22"/>
+      <Unknown index="3192" dependencies="21 22"/>
+      <Unknown index="3193" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3194" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3195" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3196" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3197" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3198" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3199" dependencies="21"/>
+      <Unknown index="3200" dependencies="21"/>
+      <Unknown index="3201" dependencies="21"/>
+      <Unknown index="3202" dependencies="21"/>
+      <Unknown index="3203" dependencies="21"/>
+      <Unknown index="3204" dependencies="21"/>
+      <Unknown index="3205" dependencies="21"/>
+      <Unknown index="3206" dependencies="21 22"/>
+      <Unknown index="3207" dependencies="21 22"/>
+      <Unknown index="3208" dependencies="21 22"/>
+      <Unknown index="3209" dependencies="21 22"/>
+      <Unknown index="3210" dependencies="21 22"/>
+      <Unknown index="3211" dependencies="21 22"/>
+      <Unknown index="3212" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3213" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3214" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3215" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3216" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3217" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3218" dependencies="21"/>
+      <Unknown index="3219" dependencies="21"/>
+      <Unknown index="3220" dependencies="21"/>
+      <Unknown index="3221" dependencies="21"/>
+      <Unknown index="3222" dependencies="21"/>
+      <Unknown index="3223" dependencies="21"/>
+      <Unknown index="3224" dependencies="21"/>
+      <Unknown index="3225" dependencies="21 22"/>
+      <Unknown index="3226" dependencies="21 22"/>
+      <Unknown index="3227" dependencies="21 22"/>
+      <Unknown index="3228" dependencies="21 22"/>
+      <Unknown index="3229" dependencies="21 22"/>
+      <Unknown index="3230" dependencies="21 22"/>
+      <Unknown index="3231" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3232" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3233" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3234" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3235" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3236" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3237" dependencies="21"/>
+      <Unknown index="3238" dependencies="21"/>
+      <Unknown index="3239" dependencies="21"/>
+      <Unknown index="3240" dependencies="21"/>
+      <Unknown index="3241" dependencies="21"/>
+      <Unknown index="3242" dependencies="21"/>
+      <Unknown index="3243" dependencies="21"/>
+      <Unknown index="3244" dependencies="21 22"/>
+      <Unknown index="3245" dependencies="21 22"/>
+      <Unknown index="3246" dependencies="21 22"/>
+      <Unknown index="3247" dependencies="21 22"/>
+      <Unknown index="3248" dependencies="21 22"/>
+      <Unknown index="3249" dependencies="21 22"/>
+      <Unknown index="3250" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3251" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3252" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3253" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3254" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3255" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3256" dependencies="21"/>
+      <Unknown index="3257" dependencies="21"/>
+      <Unknown index="3258" dependencies="21"/>
+      <Unknown index="3259" dependencies="21"/>
+      <Unknown index="3260" dependencies="21"/>
+      <Unknown index="3261" dependencies="21"/>
+      <Unknown index="3262" dependencies="21"/>
+      <Unknown index="3263" dependencies="21 22"/>
+      <Unknown index="3264" dependencies="21 22"/>
+      <Unknown index="3265" dependencies="21 22"/>
+      <Unknown index="3266" dependencies="21 22"/>
+      <Unknown index="3267" dependencies="21 22"/>
+      <Unknown index="3268" dependencies="21 22"/>
+      <Unknown index="3269" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3270" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3271" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3272" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3273" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3274" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3275" dependencies="21"/>
+      <Unknown index="3276" dependencies="21"/>
+      <Unknown index="3277" dependencies="21"/>
+      <Unknown index="3278" dependencies="21"/>
+      <Unknown index="3279" dependencies="21"/>
+      <Unknown index="3280" dependencies="21"/>
+      <Unknown index="3281" dependencies="21"/>
+      <Unknown index="3282" dependencies="21 22"/>
+      <Unknown index="3283" dependencies="21 22"/>
+      <Unknown index="3284" dependencies="21 22"/>
+      <Unknown index="3285" dependencies="21 22"/>
+      <Unknown index="3286" dependencies="21 22"/>
+      <Unknown index="3287" dependencies="21 22"/>
+      <Unknown index="3288" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3289" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3290" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3291" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3292" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3293" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3294" dependencies="21"/>
+      <Unknown index="3295" dependencies="21"/>
+      <Unknown index="3296" dependencies="21"/>
+      <Unknown index="3297" dependencies="21"/>
+      <Unknown index="3298" dependencies="21"/>
+      <Unknown index="3299" dependencies="21"/>
+      <Unknown index="3300" dependencies="21"/>
+      <Unknown index="3301" dependencies="21 22"/>
+      <Unknown index="3302" dependencies="21 22"/>
+      <Unknown index="3303" dependencies="21 22"/>
+      <Unknown index="3304" dependencies="21 22"/>
+      <Unknown index="3305" dependencies="21 22"/>
+      <Unknown index="3306" dependencies="21 22"/>
+      <Unknown index="3307" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3308" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3309" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3310" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3311" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3312" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3313" dependencies="21"/>
+      <Unknown index="3314" dependencies="21"/>
+      <Unknown index="3315" dependencies="21"/>
+      <Unknown index="3316" dependencies="21"/>
+      <Unknown index="3317" dependencies="21"/>
+      <Unknown index="3318" dependencies="21"/>
+      <Unknown index="3319" dependencies="21"/>
+      <Unknown index="3320" dependencies="21 22"/>
+      <Unknown index="3321" dependencies="21 22"/>
+      <Unknown index="3322" dependencies="21 22"/>
+      <Unknown index="3323" dependencies="21 22"/>
+      <Unknown index="3324" dependencies="21 22"/>
+      <Unknown index="3325" dependencies="21 22"/>
+      <Unknown index="3326" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3327" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3328" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3329" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3330" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3331" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3332" dependencies="21"/>
+      <Unknown index="3333" dependencies="21"/>
+      <Unknown index="3334" dependencies="21"/>
+      <Unknown index="3335" dependencies="21"/>
+      <Unknown index="3336" dependencies="21"/>
+      <Unknown index="3337" dependencies="21"/>
+      <Unknown index="3338" dependencies="21"/>
+      <Unknown index="3339" dependencies="21 22"/>
+      <Unknown index="3340" dependencies="21 22"/>
+      <Unknown index="3341" dependencies="21 22"/>
+      <Unknown index="3342" dependencies="21 22"/>
+      <Unknown index="3343" dependencies="21 22"/>
+      <Unknown index="3344" dependencies="21 22"/>
+      <Unknown index="3345" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3346" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3347" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3348" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3349" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3350" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3351" dependencies="21"/>
+      <Unknown index="3352" dependencies="21"/>
+      <Unknown index="3353" dependencies="21"/>
+      <Unknown index="3354" dependencies="21"/>
+      <Unknown index="3355" dependencies="21"/>
+      <Unknown index="3356" dependencies="21"/>
+      <Unknown index="3357" dependencies="21"/>
+      <Unknown index="3358" dependencies="21 22"/>
+      <Unknown index="3359" dependencies="21 22"/>
+      <Unknown index="3360" dependencies="21 22"/>
+      <Unknown index="3361" dependencies="21 22"/>
+      <Unknown index="3362" dependencies="21 22"/>
+      <Unknown index="3363" dependencies="21 22"/>
+      <Unknown index="3364" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3365" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3366" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3367" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3368" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3369" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3370" dependencies="21"/>
+      <Unknown index="3371" dependencies="21"/>
+      <Unknown index="3372" dependencies="21"/>
+      <Unknown index="3373" dependencies="21"/>
+      <Unknown index="3374" dependencies="21"/>
+      <Unknown index="3375" dependencies="21"/>
+      <Unknown index="3376" dependencies="21"/>
+      <Unknown index="3377" dependencies="21 22"/>
+      <Unknown index="3378" dependencies="21 22"/>
+      <Unknown index="3379" dependencies="21 22"/>
+      <Unknown index="3380" dependencies="21 22"/>
+      <Unknown index="3381" dependencies="21 22"/>
+      <Unknown index="3382" dependencies="21 22"/>
+      <Unknown index="3383" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3384" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3385" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3386" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3387" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3388" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3389" dependencies="21"/>
+      <Unknown index="3390" dependencies="21"/>
+      <Unknown index="3391" dependencies="21"/>
+      <Unknown index="3392" dependencies="21"/>
+      <Unknown index="3393" dependencies="21"/>
+      <Unknown index="3394" dependencies="21"/>
+      <Unknown index="3395" dependencies="21"/>
+      <Unknown index="3396" dependencies="21 22"/>
+      <Unknown index="3397" dependencies="21 22"/>
+      <Unknown index="3398" dependencies="21 22"/>
+      <Unknown index="3399" dependencies="21 22"/>
+      <Unknown index="3400" dependencies="21 22"/>
+      <Unknown index="3401" dependencies="21 22"/>
+      <Unknown index="3402" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3403" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3404" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3405" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3406" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3407" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3408" dependencies="21"/>
+      <Unknown index="3409" dependencies="21"/>
+      <Unknown index="3410" dependencies="21"/>
+      <Unknown index="3411" dependencies="21"/>
+      <Unknown index="3412" dependencies="21"/>
+      <Unknown index="3413" dependencies="21"/>
+      <Unknown index="3414" dependencies="21"/>
+      <Unknown index="3415" dependencies="21 22"/>
+      <Unknown index="3416" dependencies="21 22"/>
+      <Unknown index="3417" dependencies="21 22"/>
+      <Unknown index="3418" dependencies="21 22"/>
+      <Unknown index="3419" dependencies="21 22"/>
+      <Unknown index="3420" dependencies="21 22"/>
+      <Unknown index="3421" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3422" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3423" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3424" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3425" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3426" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3427" dependencies="21"/>
+      <Unknown index="3428" dependencies="21"/>
+      <Unknown index="3429" dependencies="21"/>
+      <Unknown index="3430" dependencies="21"/>
+      <Unknown index="3431" dependencies="21"/>
+      <Unknown index="3432" dependencies="21"/>
+      <Unknown index="3433" dependencies="21"/>
+      <Unknown index="3434" dependencies="21 22"/>
+      <Unknown index="3435" dependencies="21 22"/>
+      <Unknown index="3436" dependencies="21 22"/>
+      <Unknown index="3437" dependencies="21 22"/>
+      <Unknown index="3438" dependencies="21 22"/>
+      <Unknown index="3439" dependencies="21 22"/>
+      <Unknown index="3440" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3441" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3442" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3443" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3444" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3445" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3446" dependencies="21"/>
+      <Unknown index="3447" dependencies="21"/>
+      <Unknown index="3448" dependencies="21"/>
+      <Unknown index="3449" dependencies="21"/>
+      <Unknown index="3450" dependencies="21"/>
+      <Unknown index="3451" dependencies="21"/>
+      <Unknown index="3452" dependencies="21"/>
+      <Unknown index="3453" dependencies="21 22"/>
+      <Unknown index="3454" dependencies="21 22"/>
+      <Unknown index="3455" dependencies="21 22"/>
+      <Unknown index="3456" dependencies="21 22"/>
+      <Unknown index="3457" dependencies="21 22"/>
+      <Unknown index="3458" dependencies="21 22"/>
+      <Unknown index="3459" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3460" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3461" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3462" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3463" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3464" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3465" dependencies="21"/>
+      <Unknown index="3466" dependencies="21"/>
+      <Unknown index="3467" dependencies="21"/>
+      <Unknown index="3468" dependencies="21"/>
+      <Unknown index="3469" dependencies="21"/>
+      <Unknown index="3470" dependencies="21"/>
+      <Unknown index="3471" dependencies="21"/>
+      <Unknown index="3472" dependencies="21 22"/>
+      <Unknown index="3473" dependencies="21 22"/>
+      <Unknown index="3474" dependencies="21 22"/>
+      <Unknown index="3475" dependencies="21 22"/>
+      <Unknown index="3476" dependencies="21 22"/>
+      <Unknown index="3477" dependencies="21 22"/>
+      <Unknown index="3478" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3479" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3480" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3481" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3482" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3483" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3484" dependencies="21"/>
+      <Unknown index="3485" dependencies="21"/>
+      <Unknown index="3486" dependencies="21"/>
+      <Unknown index="3487" dependencies="21"/>
+      <Unknown index="3488" dependencies="21"/>
+      <Unknown index="3489" dependencies="21"/>
+      <Unknown index="3490" dependencies="21"/>
+      <Unknown index="3491" dependencies="21 22"/>
+      <Unknown index="3492" dependencies="21 22"/>
+      <Unknown index="3493" dependencies="21 22"/>
+      <Unknown index="3494" dependencies="21 22"/>
+      <Unknown index="3495" dependencies="21 22"/>
+      <Unknown index="3496" dependencies="21 22"/>
+      <Unknown index="3497" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3498" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3499" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3500" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3501" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3502" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3503" dependencies="21"/>
+      <Unknown index="3504" dependencies="21"/>
+      <Unknown index="3505" dependencies="21"/>
+      <Unknown index="3506" dependencies="21"/>
+      <Unknown index="3507" dependencies="21"/>
+      <Unknown index="3508" dependencies="21"/>
+      <Unknown index="3509" dependencies="21"/>
+      <Unknown index="3510" dependencies="21 22"/>
+      <Unknown index="3511" dependencies="21 22"/>
+      <Unknown index="3512" dependencies="21 22"/>
+      <Unknown index="3513" dependencies="21 22"/>
+      <Unknown index="3514" dependencies="21 22"/>
+      <Unknown index="3515" dependencies="21 22"/>
+      <Unknown index="3516" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3517" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3518" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3519" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3520" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3521" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3522" dependencies="21"/>
+      <Unknown index="3523" dependencies="21"/>
+      <Unknown index="3524" dependencies="21"/>
+      <Unknown index="3525" dependencies="21"/>
+      <Unknown index="3526" dependencies="21"/>
+      <Unknown index="3527" dependencies="21"/>
+      <Unknown index="3528" dependencies="21"/>
+      <Unknown index="3529" dependencies="21 22"/>
+      <Unknown index="3530" dependencies="21 22"/>
+      <Unknown index="3531" dependencies="21 22"/>
+      <Unknown index="3532" dependencies="21 22"/>
+      <Unknown index="3533" dependencies="21 22"/>
+      <Unknown index="3534" dependencies="21 22"/>
+      <Unknown index="3535" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3536" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3537" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3538" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3539" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3540" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3541" dependencies="21"/>
+      <Unknown index="3542" dependencies="21"/>
+      <Unknown index="3543" dependencies="21"/>
+      <Unknown index="3544" dependencies="21"/>
+      <Unknown index="3545" dependencies="21"/>
+      <Unknown index="3546" dependencies="21"/>
+      <Unknown index="3547" dependencies="21"/>
+      <Unknown index="3548" dependencies="21 22"/>
+      <Unknown index="3549" dependencies="21 22"/>
+      <Unknown index="3550" dependencies="21 22"/>
+      <Unknown index="3551" dependencies="21 22"/>
+      <Unknown index="3552" dependencies="21 22"/>
+      <Unknown index="3553" dependencies="21 22"/>
+      <Unknown index="3554" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3555" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3556" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3557" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3558" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3559" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3560" dependencies="21"/>
+      <Unknown index="3561" dependencies="21"/>
+      <Unknown index="3562" dependencies="21"/>
+      <Unknown index="3563" dependencies="21"/>
+      <Unknown index="3564" dependencies="21"/>
+      <Unknown index="3565" dependencies="21"/>
+      <Unknown index="3566" dependencies="21"/>
+      <Unknown index="3567" dependencies="21 22"/>
+      <Unknown index="3568" dependencies="21 22"/>
+      <Unknown index="3569" dependencies="21 22"/>
+      <Unknown index="3570" dependencies="21 22"/>
+      <Unknown index="3571" dependencies="21 22"/>
+      <Unknown index="3572" dependencies="21 22"/>
+      <Unknown index="3573" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3574" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3575" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3576" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3577" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3578" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3579" dependencies="21"/>
+      <Unknown index="3580" dependencies="21"/>
+      <Unknown index="3581" dependencies="21"/>
+      <Unknown index="3582" dependencies="21"/>
+      <Unknown index="3583" dependencies="21"/>
+      <Unknown index="3584" dependencies="21"/>
+      <Unknown index="3585" dependencies="21"/>
+      <Unknown index="3586" dependencies="21 22"/>
+      <Unknown index="3587" dependencies="21 22"/>
+      <Unknown index="3588" dependencies="21 22"/>
+      <Unknown index="3589" dependencies="21 22"/>
+      <Unknown index="3590" dependencies="21 22"/>
+      <Unknown index="3591" dependencies="21 22"/>
+      <Unknown index="3592" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3593" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3594" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3595" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3596" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3597" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3598" dependencies="21"/>
+      <Unknown index="3599" dependencies="21"/>
+      <Unknown index="3600" dependencies="21"/>
+      <Unknown index="3601" dependencies="21"/>
+      <Unknown index="3602" dependencies="21"/>
+      <Unknown index="3603" dependencies="21"/>
+      <Unknown index="3604" dependencies="21"/>
+      <Unknown index="3605" dependencies="21 22"/>
+      <Unknown index="3606" dependencies="21 22"/>
+      <Unknown index="3607" dependencies="21 22"/>
+      <Unknown index="3608" dependencies="21 22"/>
+      <Unknown index="3609" dependencies="21 22"/>
+      <Unknown index="3610" dependencies="21 22"/>
+      <Unknown index="3611" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3612" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3613" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3614" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3615" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3616" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3617" dependencies="21"/>
+      <Unknown index="3618" dependencies="21"/>
+      <Unknown index="3619" dependencies="21"/>
+      <Unknown index="3620" dependencies="21"/>
+      <Unknown index="3621" dependencies="21"/>
+      <Unknown index="3622" dependencies="21"/>
+      <Unknown index="3623" dependencies="21"/>
+      <Unknown index="3624" dependencies="21 22"/>
+      <Unknown index="3625" dependencies="21 22"/>
+      <Unknown index="3626" dependencies="21 22"/>
+      <Unknown index="3627" dependencies="21 22"/>
+      <Unknown index="3628" dependencies="21 22"/>
+      <Unknown index="3629" dependencies="21 22"/>
+      <Unknown index="3630" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3631" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3632" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3633" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3634" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3635" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3636" dependencies="21"/>
+      <Unknown index="3637" dependencies="21"/>
+      <Unknown index="3638" dependencies="21"/>
+      <Unknown index="3639" dependencies="21"/>
+      <Unknown index="3640" dependencies="21"/>
+      <Unknown index="3641" dependencies="21"/>
+      <Unknown index="3642" dependencies="21"/>
+      <Unknown index="3643" dependencies="21 22"/>
+      <Unknown index="3644" dependencies="21 22"/>
+      <Unknown index="3645" dependencies="21 22"/>
+      <Unknown index="3646" dependencies="21 22"/>
+      <Unknown index="3647" dependencies="21 22"/>
+      <Unknown index="3648" dependencies="21 22"/>
+      <Unknown index="3649" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3650" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3651" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3652" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3653" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3654" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3655" dependencies="21"/>
+      <Unknown index="3656" dependencies="21"/>
+      <Unknown index="3657" dependencies="21"/>
+      <Unknown index="3658" dependencies="21"/>
+      <Unknown index="3659" dependencies="21"/>
+      <Unknown index="3660" dependencies="21"/>
+      <Unknown index="3661" dependencies="21"/>
+      <Unknown index="3662" dependencies="21 22"/>
+      <Unknown index="3663" dependencies="21 22"/>
+      <Unknown index="3664" dependencies="21 22"/>
+      <Unknown index="3665" dependencies="21 22"/>
+      <Unknown index="3666" dependencies="21 22"/>
+      <Unknown index="3667" dependencies="21 22"/>
+      <Unknown index="3668" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3669" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3670" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3671" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3672" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3673" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3674" dependencies="21"/>
+      <Unknown index="3675" dependencies="21"/>
+      <Unknown index="3676" dependencies="21"/>
+      <Unknown index="3677" dependencies="21"/>
+      <Unknown index="3678" dependencies="21"/>
+      <Unknown index="3679" dependencies="21"/>
+      <Unknown index="3680" dependencies="21"/>
+      <Unknown index="3681" dependencies="21 22"/>
+      <Unknown index="3682" dependencies="21 22"/>
+      <Unknown index="3683" dependencies="21 22"/>
+      <Unknown index="3684" dependencies="21 22"/>
+      <Unknown index="3685" dependencies="21 22"/>
+      <Unknown index="3686" dependencies="21 22"/>
+      <Unknown index="3687" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3688" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3689" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3690" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3691" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3692" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3693" dependencies="21"/>
+      <Unknown index="3694" dependencies="21"/>
+      <Unknown index="3695" dependencies="21"/>
+      <Unknown index="3696" dependencies="21"/>
+      <Unknown index="3697" dependencies="21"/>
+      <Unknown index="3698" dependencies="21"/>
+      <Unknown index="3699" dependencies="21"/>
+      <Unknown index="3700" dependencies="21 22"/>
+      <Unknown index="3701" dependencies="21 22"/>
+      <Unknown index="3702" dependencies="21 22"/>
+      <Unknown index="3703" dependencies="21 22"/>
+      <Unknown index="3704" dependencies="21 22"/>
+      <Unknown index="3705" dependencies="21 22"/>
+      <Unknown index="3706" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3707" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3708" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3709" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3710" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3711" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3712" dependencies="21"/>
+      <Unknown index="3713" dependencies="21"/>
+      <Unknown index="3714" dependencies="21"/>
+      <Unknown index="3715" dependencies="21"/>
+      <Unknown index="3716" dependencies="21"/>
+      <Unknown index="3717" dependencies="21"/>
+      <Unknown index="3718" dependencies="21"/>
+      <Unknown index="3719" dependencies="21 22"/>
+      <Unknown index="3720" dependencies="21 22"/>
+      <Unknown index="3721" dependencies="21 22"/>
+      <Unknown index="3722" dependencies="21 22"/>
+      <Unknown index="3723" dependencies="21 22"/>
+      <Unknown index="3724" dependencies="21 22"/>
+      <Unknown index="3725" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3726" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3727" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3728" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3729" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3730" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3731" dependencies="21"/>
+      <Unknown index="3732" dependencies="21"/>
+      <Unknown index="3733" dependencies="21"/>
+      <Unknown index="3734" dependencies="21"/>
+      <Unknown index="3735" dependencies="21"/>
+      <Unknown index="3736" dependencies="21"/>
+      <Unknown index="3737" dependencies="21"/>
+      <Unknown index="3738" dependencies="21 22"/>
+      <Unknown index="3739" dependencies="21 22"/>
+      <Unknown index="3740" dependencies="21 22"/>
+      <Unknown index="3741" dependencies="21 22"/>
+      <Unknown index="3742" dependencies="21 22"/>
+      <Unknown index="3743" dependencies="21 22"/>
+      <Unknown index="3744" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3745" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3746" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3747" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3748" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3749" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3750" dependencies="21"/>
+      <Unknown index="3751" dependencies="21"/>
+      <Unknown index="3752" dependencies="21"/>
+      <Unknown index="3753" dependencies="21"/>
+      <Unknown index="3754" dependencies="21"/>
+      <Unknown index="3755" dependencies="21"/>
+      <Unknown index="3756" dependencies="21"/>
+      <Unknown index="3757" dependencies="21 22"/>
+      <Unknown index="3758" dependencies="21 22"/>
+      <Unknown index="3759" dependencies="21 22"/>
+      <Unknown index="3760" dependencies="21 22"/>
+      <Unknown index="3761" dependencies="21 22"/>
+      <Unknown index="3762" dependencies="21 22"/>
+      <Unknown index="3763" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3764" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3765" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3766" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3767" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3768" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3769" dependencies="21"/>
+      <Unknown index="3770" dependencies="21"/>
+      <Unknown index="3771" dependencies="21"/>
+      <Unknown index="3772" dependencies="21"/>
+      <Unknown index="3773" dependencies="21"/>
+      <Unknown index="3774" dependencies="21"/>
+      <Unknown index="3775" dependencies="21"/>
+      <Unknown index="3776" dependencies="21 22"/>
+      <Unknown index="3777" dependencies="21 22"/>
+      <Unknown index="3778" dependencies="21 22"/>
+      <Unknown index="3779" dependencies="21 22"/>
+      <Unknown index="3780" dependencies="21 22"/>
+      <Unknown index="3781" dependencies="21 22"/>
+      <Unknown index="3782" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3783" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3784" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3785" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3786" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3787" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3788" dependencies="21"/>
+      <Unknown index="3789" dependencies="21"/>
+      <Unknown index="3790" dependencies="21"/>
+      <Unknown index="3791" dependencies="21"/>
+      <Unknown index="3792" dependencies="21"/>
+      <Unknown index="3793" dependencies="21"/>
+      <Unknown index="3794" dependencies="21"/>
+      <Unknown index="3795" dependencies="21 22"/>
+      <Unknown index="3796" dependencies="21 22"/>
+      <Unknown index="3797" dependencies="21 22"/>
+      <Unknown index="3798" dependencies="21 22"/>
+      <Unknown index="3799" dependencies="21 22"/>
+      <Unknown index="3800" dependencies="21 22"/>
+      <Unknown index="3801" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3802" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3803" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3804" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3805" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3806" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3807" dependencies="21"/>
+      <Unknown index="3808" dependencies="21"/>
+      <Unknown index="3809" dependencies="21"/>
+      <Unknown index="3810" dependencies="21"/>
+      <Unknown index="3811" dependencies="21"/>
+      <Unknown index="3812" dependencies="21"/>
+      <Unknown index="3813" dependencies="21"/>
+      <Unknown index="3814" dependencies="21 22"/>
+      <Unknown index="3815" dependencies="21 22"/>
+      <Unknown index="3816" dependencies="21 22"/>
+      <Unknown index="3817" dependencies="21 22"/>
+      <Unknown index="3818" dependencies="21 22"/>
+      <Unknown index="3819" dependencies="21 22"/>
+      <Unknown index="3820" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3821" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3822" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3823" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3824" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3825" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3826" dependencies="21"/>
+      <Unknown index="3827" dependencies="21"/>
+      <Unknown index="3828" dependencies="21"/>
+      <Unknown index="3829" dependencies="21"/>
+      <Unknown index="3830" dependencies="21"/>
+      <Unknown index="3831" dependencies="21"/>
+      <Unknown index="3832" dependencies="21"/>
+      <Unknown index="3833" dependencies="21 22"/>
+      <Unknown index="3834" dependencies="21 22"/>
+      <Unknown index="3835" dependencies="21 22"/>
+      <Unknown index="3836" dependencies="21 22"/>
+      <Unknown index="3837" dependencies="21 22"/>
+      <Unknown index="3838" dependencies="21 22"/>
+      <Unknown index="3839" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3840" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3841" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3842" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3843" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3844" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3845" dependencies="21"/>
+      <Unknown index="3846" dependencies="21"/>
+      <Unknown index="3847" dependencies="21"/>
+      <Unknown index="3848" dependencies="21"/>
+      <Unknown index="3849" dependencies="21"/>
+      <Unknown index="3850" dependencies="21"/>
+      <Unknown index="3851" dependencies="21"/>
+      <Unknown index="3852" dependencies="21 22"/>
+      <Unknown index="3853" dependencies="21 22"/>
+      <Unknown index="3854" dependencies="21 22"/>
+      <Unknown index="3855" dependencies="21 22"/>
+      <Unknown index="3856" dependencies="21 22"/>
+      <Unknown index="3857" dependencies="21 22"/>
+      <Unknown index="3858" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3859" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3860" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3861" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3862" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3863" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3864" dependencies="21"/>
+      <Unknown index="3865" dependencies="21"/>
+      <Unknown index="3866" dependencies="21"/>
+      <Unknown index="3867" dependencies="21"/>
+      <Unknown index="3868" dependencies="21"/>
+      <Unknown index="3869" dependencies="21"/>
+      <Unknown index="3870" dependencies="21"/>
+      <Unknown index="3871" dependencies="21 22"/>
+      <Unknown index="3872" dependencies="21 22"/>
+      <Unknown index="3873" dependencies="21 22"/>
+      <Unknown index="3874" dependencies="21 22"/>
+      <Unknown index="3875" dependencies="21 22"/>
+      <Unknown index="3876" dependencies="21 22"/>
+      <Unknown index="3877" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3878" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3879" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3880" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3881" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3882" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3883" dependencies="21"/>
+      <Unknown index="3884" dependencies="21"/>
+      <Unknown index="3885" dependencies="21"/>
+      <Unknown index="3886" dependencies="21"/>
+      <Unknown index="3887" dependencies="21"/>
+      <Unknown index="3888" dependencies="21"/>
+      <Unknown index="3889" dependencies="21"/>
+      <Unknown index="3890" dependencies="21 22"/>
+      <Unknown index="3891" dependencies="21 22"/>
+      <Unknown index="3892" dependencies="21 22"/>
+      <Unknown index="3893" dependencies="21 22"/>
+      <Unknown index="3894" dependencies="21 22"/>
+      <Unknown index="3895" dependencies="21 22"/>
+      <Unknown index="3896" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3897" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3898" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3899" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3900" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3901" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3902" dependencies="21"/>
+      <Unknown index="3903" dependencies="21"/>
+      <Unknown index="3904" dependencies="21"/>
+      <Unknown index="3905" dependencies="21"/>
+      <Unknown index="3906" dependencies="21"/>
+      <Unknown index="3907" dependencies="21"/>
+      <Unknown index="3908" dependencies="21"/>
+      <Unknown index="3909" dependencies="21 22"/>
+      <Unknown index="3910" dependencies="21 22"/>
+      <Unknown index="3911" dependencies="21 22"/>
+      <Unknown index="3912" dependencies="21 22"/>
+      <Unknown index="3913" dependencies="21 22"/>
+      <Unknown index="3914" dependencies="21 22"/>
+      <Unknown index="3915" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3916" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3917" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3918" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3919" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3920" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3921" dependencies="21"/>
+      <Unknown index="3922" dependencies="21"/>
+      <Unknown index="3923" dependencies="21"/>
+      <Unknown index="3924" dependencies="21"/>
+      <Unknown index="3925" dependencies="21"/>
+      <Unknown index="3926" dependencies="21"/>
+      <Unknown index="3927" dependencies="21"/>
+      <Unknown index="3928" dependencies="21 22"/>
+      <Unknown index="3929" dependencies="21 22"/>
+      <Unknown index="3930" dependencies="21 22"/>
+      <Unknown index="3931" dependencies="21 22"/>
+      <Unknown index="3932" dependencies="21 22"/>
+      <Unknown index="3933" dependencies="21 22"/>
+      <Unknown index="3934" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3935" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3936" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3937" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3938" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3939" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3940" dependencies="21"/>
+      <Unknown index="3941" dependencies="21"/>
+      <Unknown index="3942" dependencies="21"/>
+      <Unknown index="3943" dependencies="21"/>
+      <Unknown index="3944" dependencies="21"/>
+      <Unknown index="3945" dependencies="21"/>
+      <Unknown index="3946" dependencies="21"/>
+      <Unknown index="3947" dependencies="21 22"/>
+      <Unknown index="3948" dependencies="21 22"/>
+      <Unknown index="3949" dependencies="21 22"/>
+      <Unknown index="3950" dependencies="21 22"/>
+      <Unknown index="3951" dependencies="21 22"/>
+      <Unknown index="3952" dependencies="21 22"/>
+      <Unknown index="3953" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3954" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3955" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3956" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3957" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3958" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3959" dependencies="21"/>
+      <Unknown index="3960" dependencies="21"/>
+      <Unknown index="3961" dependencies="21"/>
+      <Unknown index="3962" dependencies="21"/>
+      <Unknown index="3963" dependencies="21"/>
+      <Unknown index="3964" dependencies="21"/>
+      <Unknown index="3965" dependencies="21"/>
+      <Unknown index="3966" dependencies="21 22"/>
+      <Unknown index="3967" dependencies="21 22"/>
+      <Unknown index="3968" dependencies="21 22"/>
+      <Unknown index="3969" dependencies="21 22"/>
+      <Unknown index="3970" dependencies="21 22"/>
+      <Unknown index="3971" dependencies="21 22"/>
+      <Unknown index="3972" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3973" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3974" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3975" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3976" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3977" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3978" dependencies="21"/>
+      <Unknown index="3979" dependencies="21"/>
+      <Unknown index="3980" dependencies="21"/>
+      <Unknown index="3981" dependencies="21"/>
+      <Unknown index="3982" dependencies="21"/>
+      <Unknown index="3983" dependencies="21"/>
+      <Unknown index="3984" dependencies="21"/>
+      <Unknown index="3985" dependencies="21 22"/>
+      <Unknown index="3986" dependencies="21 22"/>
+      <Unknown index="3987" dependencies="21 22"/>
+      <Unknown index="3988" dependencies="21 22"/>
+      <Unknown index="3989" dependencies="21 22"/>
+      <Unknown index="3990" dependencies="21 22"/>
+      <Unknown index="3991" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3992" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3993" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3994" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3995" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3996" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="3997" dependencies="21"/>
+      <Unknown index="3998" dependencies="21"/>
+      <Unknown index="3999" dependencies="21"/>
+      <Unknown index="4000" dependencies="21"/>
+      <Unknown index="4001" dependencies="21"/>
+      <Unknown index="4002" dependencies="21"/>
+      <Unknown index="4003" dependencies="21"/>
+      <Unknown index="4004" dependencies="21 22"/>
+      <Unknown index="4005" dependencies="21 22"/>
+      <Unknown index="4006" dependencies="21 22"/>
+      <Unknown index="4007" dependencies="21 22"/>
+      <Unknown index="4008" dependencies="21 22"/>
+      <Unknown index="4009" dependencies="21 22"/>
+      <Unknown index="4010" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4011" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4012" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4013" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4014" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4015" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4016" dependencies="21"/>
+      <Unknown index="4017" dependencies="21"/>
+      <Unknown index="4018" dependencies="21"/>
+      <Unknown index="4019" dependencies="21"/>
+      <Unknown index="4020" dependencies="21"/>
+      <Unknown index="4021" dependencies="21"/>
+      <Unknown index="4022" dependencies="21"/>
+      <Unknown index="4023" dependencies="21 22"/>
+      <Unknown index="4024" dependencies="21 22"/>
+      <Unknown index="4025" dependencies="21 22"/>
+      <Unknown index="4026" dependencies="21 22"/>
+      <Unknown index="4027" dependencies="21 22"/>
+      <Unknown index="4028" dependencies="21 22"/>
+      <Unknown index="4029" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4030" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4031" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4032" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4033" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4034" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4035" dependencies="21"/>
+      <Unknown index="4036" dependencies="21"/>
+      <Unknown index="4037" dependencies="21"/>
+      <Unknown index="4038" dependencies="21"/>
+      <Unknown index="4039" dependencies="21"/>
+      <Unknown index="4040" dependencies="21"/>
+      <Unknown index="4041" dependencies="21"/>
+      <Unknown index="4042" dependencies="21 22"/>
+      <Unknown index="4043" dependencies="21 22"/>
+      <Unknown index="4044" dependencies="21 22"/>
+      <Unknown index="4045" dependencies="21 22"/>
+      <Unknown index="4046" dependencies="21 22"/>
+      <Unknown index="4047" dependencies="21 22"/>
+      <Unknown index="4048" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4049" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4050" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4051" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4052" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4053" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4054" dependencies="21"/>
+      <Unknown index="4055" dependencies="21"/>
+      <Unknown index="4056" dependencies="21"/>
+      <Unknown index="4057" dependencies="21"/>
+      <Unknown index="4058" dependencies="21"/>
+      <Unknown index="4059" dependencies="21"/>
+      <Unknown index="4060" dependencies="21"/>
+      <Unknown index="4061" dependencies="21 22"/>
+      <Unknown index="4062" dependencies="21 22"/>
+      <Unknown index="4063" dependencies="21 22"/>
+      <Unknown index="4064" dependencies="21 22"/>
+      <Unknown index="4065" dependencies="21 22"/>
+      <Unknown index="4066" dependencies="21 22"/>
+      <Unknown index="4067" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4068" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4069" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4070" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4071" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4072" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4073" dependencies="21"/>
+      <Unknown index="4074" dependencies="21"/>
+      <Unknown index="4075" dependencies="21"/>
+      <Unknown index="4076" dependencies="21"/>
+      <Unknown index="4077" dependencies="21"/>
+      <Unknown index="4078" dependencies="21"/>
+      <Unknown index="4079" dependencies="21"/>
+      <Unknown index="4080" dependencies="21 22"/>
+      <Unknown index="4081" dependencies="21 22"/>
+      <Unknown index="4082" dependencies="21 22"/>
+      <Unknown index="4083" dependencies="21 22"/>
+      <Unknown index="4084" dependencies="21 22"/>
+      <Unknown index="4085" dependencies="21 22"/>
+      <Unknown index="4086" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4087" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4088" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4089" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4090" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4091" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4092" dependencies="21"/>
+      <Unknown index="4093" dependencies="21"/>
+      <Unknown index="4094" dependencies="21"/>
+      <Unknown index="4095" dependencies="21"/>
+      <Unknown index="4096" dependencies="21"/>
+      <Unknown index="4097" dependencies="21"/>
+      <Unknown index="4098" dependencies="21"/>
+      <Unknown index="4099" dependencies="21 22"/>
+      <Unknown index="4100" dependencies="21 22"/>
+      <Unknown index="4101" dependencies="21 22"/>
+      <Unknown index="4102" dependencies="21 22"/>
+      <Unknown index="4103" dependencies="21 22"/>
+      <Unknown index="4104" dependencies="21 22"/>
+      <Unknown index="4105" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4106" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4107" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4108" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4109" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4110" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4111" dependencies="21"/>
+      <Unknown index="4112" dependencies="21"/>
+      <Unknown index="4113" dependencies="21"/>
+      <Unknown index="4114" dependencies="21"/>
+      <Unknown index="4115" dependencies="21"/>
+      <Unknown index="4116" dependencies="21"/>
+      <Unknown index="4117" dependencies="21"/>
+      <Unknown index="4118" dependencies="21 22"/>
+      <Unknown index="4119" dependencies="21 22"/>
+      <Unknown index="4120" dependencies="21 22"/>
+      <Unknown index="4121" dependencies="21 22"/>
+      <Unknown index="4122" dependencies="21 22"/>
+      <Unknown index="4123" dependencies="21 22"/>
+      <Unknown index="4124" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4125" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4126" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4127" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4128" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4129" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4130" dependencies="21"/>
+      <Unknown index="4131" dependencies="21"/>
+      <Unknown index="4132" dependencies="21"/>
+      <Unknown index="4133" dependencies="21"/>
+      <Unknown index="4134" dependencies="21"/>
+      <Unknown index="4135" dependencies="21"/>
+      <Unknown index="4136" dependencies="21"/>
+      <Unknown index="4137" dependencies="21 22"/>
+      <Unknown index="4138" dependencies="21 22"/>
+      <Unknown index="4139" dependencies="21 22"/>
+      <Unknown index="4140" dependencies="21 22"/>
+      <Unknown index="4141" dependencies="21 22"/>
+      <Unknown index="4142" dependencies="21 22"/>
+      <Unknown index="4143" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4144" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4145" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4146" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4147" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4148" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4149" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4150" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4151" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4152" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4153" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4154" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4155" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4156" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4157" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4158" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4159" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4160" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
       <Unknown index="4161" dependencies=""/>
-      <Unknown index="4162" dependencies=""/>
-      <Unknown index="4163" dependencies=""/>
-      <Unknown index="4164" dependencies=""/>
-      <Unknown index="4165" dependencies=""/>
-      <Unknown index="4166" dependencies=""/>
-      <Unknown index="4167" dependencies=""/>
-      <Unknown index="4168" dependencies=""/>
-      <Unknown index="4169" dependencies=""/>
-      <Unknown index="4170" dependencies=""/>
-      <Unknown index="4171" dependencies=""/>
-      <Unknown index="4172" dependencies=""/>
-      <Unknown index="4173" dependencies=""/>
-      <Unknown index="4174" dependencies=""/>
-      <Unknown index="4175" dependencies=""/>
-      <Unknown index="4176" dependencies=""/>
-      <Unknown index="4177" dependencies=""/>
-      <Unknown index="4178" dependencies=""/>
-      <Unknown index="4179" dependencies=""/>
-      <Unknown index="4180" dependencies=""/>
-      <Unknown index="4181" dependencies=""/>
-      <Unknown index="4182" dependencies=""/>
-      <Unknown index="4183" dependencies=""/>
-      <Unknown index="4184" dependencies=""/>
-      <Unknown index="4185" dependencies=""/>
+      <Unknown index="4162" dependencies="21"/>
+      <Unknown index="4163" dependencies="21"/>
+      <Unknown index="4164" dependencies="21"/>
+      <Unknown index="4165" dependencies="21 22"/>
+      <Unknown index="4166" dependencies="21 22"/>
+      <Unknown index="4167" dependencies="21 22"/>
+      <Unknown index="4168" dependencies="21"/>
+      <Unknown index="4169" dependencies="21"/>
+      <Unknown index="4170" dependencies="21"/>
+      <Unknown index="4171" dependencies="21"/>
+      <Unknown index="4172" dependencies="21"/>
+      <Unknown index="4173" dependencies="21"/>
+      <Unknown index="4174" dependencies="21 22"/>
+      <Unknown index="4175" dependencies="21 22"/>
+      <Unknown index="4176" dependencies="21 22"/>
+      <Unknown index="4177" dependencies="21 22"/>
+      <Unknown index="4178" dependencies="21 22"/>
+      <Unknown index="4179" dependencies="21 22"/>
+      <Unknown index="4180" dependencies="21 22"/>
+      <Unknown index="4181" dependencies="21 22"/>
+      <Unknown index="4182" dependencies="21 22"/>
+      <Unknown index="4183" dependencies="21 22"/>
+      <Unknown index="4184" dependencies="21 22"/>
+      <Unknown index="4185" dependencies="21 22"/>
       <Unknown index="4186" dependencies=""/>
       <Unknown index="4187" dependencies=""/>
+      <Unknown index="4188" dependencies=""/>
+      <Unknown index="4189" dependencies=""/>
+      <Unknown index="4190" dependencies=""/>
+      <Unknown index="4191" dependencies=""/>
+      <Unknown index="4192" dependencies=""/>
+      <Unknown index="4193" dependencies=""/>
+      <Unknown index="4194" dependencies=""/>
+      <Unknown index="4195" dependencies=""/>
+      <Unknown index="4196" dependencies=""/>
+      <Unknown index="4197" dependencies=""/>
+      <Unknown index="4198" dependencies=""/>
+      <Unknown index="4199" dependencies=""/>
+      <Unknown index="4200" dependencies=""/>
+      <Unknown index="4201" dependencies=""/>
+      <Unknown index="4202" dependencies=""/>
+      <Unknown index="4203" dependencies=""/>
+      <Unknown index="4204" dependencies=""/>
+      <Unknown index="4205" dependencies=""/>
+      <Unknown index="4206" dependencies=""/>
+      <Unknown index="4207" dependencies="21"/>
+      <Unknown index="4208" dependencies="21"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="34" dependencies="1 11 21"/>
@@ -20939,8 +21023,29 @@
       <Unknown index="4183" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
       <Unknown index="4184" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
       <Unknown index="4185" dependencies="1 2 3 4 5 6 7 11 12 20 21 22"/>
-      <Unknown index="4186" dependencies="1 2 3 4 11 21"/>
-      <Unknown index="4187" dependencies="1 2 3 4 11 21"/>
+      <Unknown index="4186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4189" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4191" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4193" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4195" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="4198" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4199" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4200" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4201" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4202" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4203" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4204" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4205" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4206" dependencies="1 2 3 4 5 6 7 11 21"/>
+      <Unknown index="4207" dependencies="1 2 3 4 11 21"/>
+      <Unknown index="4208" dependencies="1 2 3 4 11 21"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

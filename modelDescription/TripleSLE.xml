@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TripleSLE" guid="{ceedbad1-10d6-c0f0-58cc-72b51f3188af}" description="Triple scissor-like-element deployable unit (Sun et al. 2014), motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="TripleSLE" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="TripleSLE" guid="{687a8f28-5806-0f8e-21e0-b1f084f84e27}" description="Triple scissor-like-element deployable unit (Sun et al. 2014), motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TripleSLE" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -994,293 +994,377 @@
     <ScalarVariable name="angularMomentum[3]" valueReference="309" description="angular momentum of the mechanism about B&apos;s origin relative to B, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="triangle.side" valueReference="310" description="Side of the equilateral triangle of hub centres, 2 l1 + 2 l sin(beta) (deployment measure)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.meanForce[1]" valueReference="310" description="mean of base.force over the step just completed, end-stop impulses included (the momentum delivered to the base over the step divided by its length; base.force itself at initialization), base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanForce[2]" valueReference="311" description="mean of base.force over the step just completed, end-stop impulses included (the momentum delivered to the base over the step divided by its length; base.force itself at initialization), base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanForce[3]" valueReference="312" description="mean of base.force over the step just completed, end-stop impulses included (the momentum delivered to the base over the step divided by its length; base.force itself at initialization), base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanTorque[1]" valueReference="313" description="mean of base.torque over the step just completed, end-stop impulses included (base.torque itself at initialization), base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanTorque[2]" valueReference="314" description="mean of base.torque over the step just completed, end-stop impulses included (base.torque itself at initialization), base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanTorque[3]" valueReference="315" description="mean of base.torque over the step just completed, end-stop impulses included (base.torque itself at initialization), base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasForce[1]" valueReference="316" description="mean of base.biasForce over the step just completed, end-stop impulses included (base.biasForce itself at initialization): connect to a bus&apos;s force in the momentum-exact effector wiring, base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasForce[2]" valueReference="317" description="mean of base.biasForce over the step just completed, end-stop impulses included (base.biasForce itself at initialization): connect to a bus&apos;s force in the momentum-exact effector wiring, base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasForce[3]" valueReference="318" description="mean of base.biasForce over the step just completed, end-stop impulses included (base.biasForce itself at initialization): connect to a bus&apos;s force in the momentum-exact effector wiring, base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasTorque[1]" valueReference="319" description="mean of base.biasTorque over the step just completed, end-stop impulses included (base.biasTorque itself at initialization), base frame B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasTorque[2]" valueReference="320" description="mean of base.biasTorque over the step just completed, end-stop impulses included (base.biasTorque itself at initialization), base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.meanBiasTorque[3]" valueReference="321" description="mean of base.biasTorque over the step just completed, end-stop impulses included (base.biasTorque itself at initialization), base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanCom[1]" valueReference="322" description="mean centre of mass over the step just completed (com itself at initialization), base frame B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="triangle.height" valueReference="311" description="Height between the bottom and the top hubs, 2 l cos(beta) (deployment measure)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="meanCom[2]" valueReference="323" description="mean centre of mass over the step just completed (com itself at initialization), base frame B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanCom[3]" valueReference="324" description="mean centre of mass over the step just completed (com itself at initialization), base frame B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[1]" valueReference="325" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[2]" valueReference="326" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[3]" valueReference="327" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[4]" valueReference="328" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[5]" valueReference="329" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="meanInertia[6]" valueReference="330" description="mean inertia tensor about B&apos;s origin over the step just completed (inertia itself at initialization), elements as inertia, component 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="triangle.side" valueReference="331" description="Side of the equilateral triangle of hub centres, 2 l1 + 2 l sin(beta) (deployment measure)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="triangle.height" valueReference="332" description="Height between the bottom and the top hubs, 2 l cos(beta) (deployment measure)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
+      <Unknown index="35" dependencies="22"/>
+      <Unknown index="36" dependencies="22 23"/>
+      <Unknown index="37" dependencies="24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="38" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="39" dependencies="22 23"/>
+      <Unknown index="40" dependencies="22"/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
-      <Unknown index="121" dependencies=""/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
-      <Unknown index="143" dependencies=""/>
-      <Unknown index="144" dependencies=""/>
-      <Unknown index="145" dependencies=""/>
-      <Unknown index="146" dependencies=""/>
-      <Unknown index="147" dependencies=""/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="149" dependencies=""/>
-      <Unknown index="150" dependencies=""/>
-      <Unknown index="151" dependencies=""/>
-      <Unknown index="152" dependencies=""/>
-      <Unknown index="153" dependencies=""/>
-      <Unknown index="154" dependencies=""/>
-      <Unknown index="155" dependencies=""/>
-      <Unknown index="156" dependencies=""/>
-      <Unknown index="157" dependencies=""/>
-      <Unknown index="158" dependencies=""/>
-      <Unknown index="159" dependencies=""/>
-      <Unknown index="160" dependencies=""/>
-      <Unknown index="161" dependencies=""/>
-      <Unknown index="162" dependencies=""/>
-      <Unknown index="163" dependencies=""/>
-      <Unknown index="164" dependencies=""/>
-      <Unknown index="165" dependencies=""/>
-      <Unknown index="166" dependencies=""/>
-      <Unknown index="167" dependencies=""/>
-      <Unknown index="168" dependencies=""/>
-      <Unknown index="169" dependencies=""/>
-      <Unknown index="170" dependencies=""/>
-      <Unknown index="171" dependencies=""/>
-      <Unknown index="172" dependencies=""/>
-      <Unknown index="173" dependencies=""/>
-      <Unknown index="174" dependencies=""/>
-      <Unknown index="175" dependencies=""/>
-      <Unknown index="176" dependencies=""/>
-      <Unknown index="177" dependencies=""/>
-      <Unknown index="178" dependencies=""/>
-      <Unknown index="179" dependencies=""/>
-      <Unknown index="180" dependencies=""/>
-      <Unknown index="181" dependencies=""/>
-      <Unknown index="182" dependencies=""/>
-      <Unknown index="183" dependencies=""/>
-      <Unknown index="184" dependencies=""/>
-      <Unknown index="185" dependencies=""/>
-      <Unknown index="186" dependencies=""/>
-      <Unknown index="187" dependencies=""/>
-      <Unknown index="188" dependencies=""/>
-      <Unknown index="189" dependencies=""/>
-      <Unknown index="190" dependencies=""/>
-      <Unknown index="191" dependencies=""/>
-      <Unknown index="192" dependencies=""/>
-      <Unknown index="193" dependencies=""/>
-      <Unknown index="194" dependencies=""/>
-      <Unknown index="195" dependencies=""/>
-      <Unknown index="196" dependencies=""/>
-      <Unknown index="197" dependencies=""/>
-      <Unknown index="198" dependencies=""/>
-      <Unknown index="199" dependencies=""/>
-      <Unknown index="200" dependencies=""/>
-      <Unknown index="201" dependencies=""/>
-      <Unknown index="202" dependencies=""/>
-      <Unknown index="203" dependencies=""/>
-      <Unknown index="204" dependencies=""/>
-      <Unknown index="205" dependencies=""/>
-      <Unknown index="206" dependencies=""/>
-      <Unknown index="207" dependencies=""/>
-      <Unknown index="208" dependencies=""/>
-      <Unknown index="209" dependencies=""/>
-      <Unknown index="210" dependencies=""/>
-      <Unknown index="211" dependencies=""/>
-      <Unknown index="212" dependencies=""/>
-      <Unknown index="213" dependencies=""/>
-      <Unknown index="214" dependencies=""/>
-      <Unknown index="215" dependencies=""/>
-      <Unknown index="216" dependencies=""/>
-      <Unknown index="217" dependencies=""/>
-      <Unknown index="218" dependencies=""/>
-      <Unknown index="219" dependencies=""/>
-      <Unknown index="220" dependencies=""/>
-      <Unknown index="221" dependencies=""/>
-      <Unknown index="222" dependencies=""/>
-      <Unknown index="223" dependencies=""/>
-      <Unknown index="224" dependencies=""/>
-      <Unknown index="225" dependencies=""/>
-      <Unknown index="226" dependencies=""/>
-      <Unknown index="227" dependencies=""/>
-      <Unknown index="228" dependencies=""/>
-      <Unknown index="229" dependencies=""/>
-      <Unknown index="230" dependencies=""/>
-      <Unknown index="231" dependencies=""/>
-      <Unknown index="232" dependencies=""/>
-      <Unknown index="233" dependencies=""/>
-      <Unknown index="234" dependencies=""/>
-      <Unknown index="235" dependencies=""/>
-      <Unknown index="236" dependencies=""/>
-      <Unknown index="237" dependencies=""/>
-      <Unknown index="238" dependencies=""/>
-      <Unknown index="239" dependencies=""/>
-      <Unknown index="240" dependencies=""/>
-      <Unknown index="241" dependencies=""/>
-      <Unknown index="242" dependencies=""/>
-      <Unknown index="243" dependencies=""/>
-      <Unknown index="244" dependencies=""/>
-      <Unknown index="245" dependencies=""/>
-      <Unknown index="246" dependencies=""/>
-      <Unknown index="247" dependencies=""/>
-      <Unknown index="248" dependencies=""/>
-      <Unknown index="249" dependencies=""/>
-      <Unknown index="250" dependencies=""/>
-      <Unknown index="251" dependencies=""/>
-      <Unknown index="252" dependencies=""/>
-      <Unknown index="253" dependencies=""/>
-      <Unknown index="254" dependencies=""/>
-      <Unknown index="255" dependencies=""/>
-      <Unknown index="256" dependencies=""/>
-      <Unknown index="257" dependencies=""/>
-      <Unknown index="258" dependencies=""/>
-      <Unknown index="259" dependencies=""/>
-      <Unknown index="260" dependencies=""/>
-      <Unknown index="261" dependencies=""/>
-      <Unknown index="262" dependencies=""/>
-      <Unknown index="263" dependencies=""/>
-      <Unknown index="264" dependencies=""/>
-      <Unknown index="265" dependencies=""/>
-      <Unknown index="266" dependencies=""/>
-      <Unknown index="267" dependencies=""/>
-      <Unknown index="268" dependencies=""/>
-      <Unknown index="269" dependencies=""/>
-      <Unknown index="270" dependencies=""/>
-      <Unknown index="271" dependencies=""/>
-      <Unknown index="272" dependencies=""/>
-      <Unknown index="273" dependencies=""/>
-      <Unknown index="274" dependencies=""/>
-      <Unknown index="275" dependencies=""/>
-      <Unknown index="276" dependencies=""/>
-      <Unknown index="277" dependencies=""/>
-      <Unknown index="278" dependencies=""/>
-      <Unknown index="279" dependencies=""/>
-      <Unknown index="280" dependencies=""/>
-      <Unknown index="281" dependencies=""/>
-      <Unknown index="282" dependencies=""/>
-      <Unknown index="283" dependencies=""/>
-      <Unknown index="284" dependencies=""/>
-      <Unknown index="285" dependencies=""/>
+      <Unknown index="46" dependencies="22"/>
+      <Unknown index="47" dependencies="22"/>
+      <Unknown index="48" dependencies="22"/>
+      <Unknown index="49" dependencies="22"/>
+      <Unknown index="50" dependencies="22"/>
+      <Unknown index="51" dependencies="22"/>
+      <Unknown index="52" dependencies="22"/>
+      <Unknown index="53" dependencies="22 23"/>
+      <Unknown index="54" dependencies="22 23"/>
+      <Unknown index="55" dependencies="22 23"/>
+      <Unknown index="56" dependencies="22 23"/>
+      <Unknown index="57" dependencies="22 23"/>
+      <Unknown index="58" dependencies="22 23"/>
+      <Unknown index="59" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="60" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="61" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="62" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="63" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="64" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="65" dependencies="22"/>
+      <Unknown index="66" dependencies="22"/>
+      <Unknown index="67" dependencies="22"/>
+      <Unknown index="68" dependencies="22"/>
+      <Unknown index="69" dependencies="22"/>
+      <Unknown index="70" dependencies="22"/>
+      <Unknown index="71" dependencies="22"/>
+      <Unknown index="72" dependencies="22 23"/>
+      <Unknown index="73" dependencies="22 23"/>
+      <Unknown index="74" dependencies="22 23"/>
+      <Unknown index="75" dependencies="22 23"/>
+      <Unknown index="76" dependencies="22 23"/>
+      <Unknown index="77" dependencies="22 23"/>
+      <Unknown index="78" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="79" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="80" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="81" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="82" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="83" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="84" dependencies="22"/>
+      <Unknown index="85" dependencies="22"/>
+      <Unknown index="86" dependencies="22"/>
+      <Unknown index="87" dependencies="22"/>
+      <Unknown index="88" dependencies="22"/>
+      <Unknown index="89" dependencies="22"/>
+      <Unknown index="90" dependencies="22"/>
+      <Unknown index="91" dependencies="22 23"/>
+      <Unknown index="92" dependencies="22 23"/>
+      <Unknown index="93" dependencies="22 23"/>
+      <Unknown index="94" dependencies="22 23"/>
+      <Unknown index="95" dependencies="22 23"/>
+      <Unknown index="96" dependencies="22 23"/>
+      <Unknown index="97" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="98" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="99" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="100" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="101" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="102" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="103" dependencies="22"/>
+      <Unknown index="104" dependencies="22"/>
+      <Unknown index="105" dependencies="22"/>
+      <Unknown index="106" dependencies="22"/>
+      <Unknown index="107" dependencies="22"/>
+      <Unknown index="108" dependencies="22"/>
+      <Unknown index="109" dependencies="22"/>
+      <Unknown index="110" dependencies="22 23"/>
+      <Unknown index="111" dependencies="22 23"/>
+      <Unknown index="112" dependencies="22 23"/>
+      <Unknown index="113" dependencies="22 23"/>
+      <Unknown index="114" dependencies="22 23"/>
+      <Unknown index="115" dependencies="22 23"/>
+      <Unknown index="116" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="117" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="118" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="119" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="120" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="121" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="122" dependencies="22"/>
+      <Unknown index="123" dependencies="22"/>
+      <Unknown index="124" dependencies="22"/>
+      <Unknown index="125" dependencies="22"/>
+      <Unknown index="126" dependencies="22"/>
+      <Unknown index="127" dependencies="22"/>
+      <Unknown index="128" dependencies="22"/>
+      <Unknown index="129" dependencies="22 23"/>
+      <Unknown index="130" dependencies="22 23"/>
+      <Unknown index="131" dependencies="22 23"/>
+      <Unknown index="132" dependencies="22 23"/>
+      <Unknown index="133" dependencies="22 23"/>
+      <Unknown index="134" dependencies="22 23"/>
+      <Unknown index="135" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="136" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="137" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="138" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="139" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="140" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="141" dependencies="22"/>
+      <Unknown index="142" dependencies="22"/>
+      <Unknown index="143" dependencies="22"/>
+      <Unknown index="144" dependencies="22"/>
+      <Unknown index="145" dependencies="22"/>
+      <Unknown index="146" dependencies="22"/>
+      <Unknown index="147" dependencies="22"/>
+      <Unknown index="148" dependencies="22 23"/>
+      <Unknown index="149" dependencies="22 23"/>
+      <Unknown index="150" dependencies="22 23"/>
+      <Unknown index="151" dependencies="22 23"/>
+      <Unknown index="152" dependencies="22 23"/>
+      <Unknown index="153" dependencies="22 23"/>
+      <Unknown index="154" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="155" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="156" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="157" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="158" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="159" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="160" dependencies="22"/>
+      <Unknown index="161" dependencies="22"/>
+      <Unknown index="162" dependencies="22"/>
+      <Unknown index="163" dependencies="22"/>
+      <Unknown index="164" dependencies="22"/>
+      <Unknown index="165" dependencies="22"/>
+      <Unknown index="166" dependencies="22"/>
+      <Unknown index="167" dependencies="22 23"/>
+      <Unknown index="168" dependencies="22 23"/>
+      <Unknown index="169" dependencies="22 23"/>
+      <Unknown index="170" dependencies="22 23"/>
+      <Unknown index="171" dependencies="22 23"/>
+      <Unknown index="172" dependencies="22 23"/>
+      <Unknown index="173" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="174" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="175" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="176" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="177" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="178" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="179" dependencies="22"/>
+      <Unknown index="180" dependencies="22"/>
+      <Unknown index="181" dependencies="22"/>
+      <Unknown index="182" dependencies="22"/>
+      <Unknown index="183" dependencies="22"/>
+      <Unknown index="184" dependencies="22"/>
+      <Unknown index="185" dependencies="22"/>
+      <Unknown index="186" dependencies="22 23"/>
+      <Unknown index="187" dependencies="22 23"/>
+      <Unknown index="188" dependencies="22 23"/>
+      <Unknown index="189" dependencies="22 23"/>
+      <Unknown index="190" dependencies="22 23"/>
+      <Unknown index="191" dependencies="22 23"/>
+      <Unknown index="192" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="193" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="194" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="195" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="196" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="197" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="198" dependencies="22"/>
+      <Unknown index="199" dependencies="22"/>
+      <Unknown index="200" dependencies="22"/>
+      <Unknown index="201" dependencies="22"/>
+      <Unknown index="202" dependencies="22"/>
+      <Unknown index="203" dependencies="22"/>
+      <Unknown index="204" dependencies="22"/>
+      <Unknown index="205" dependencies="22 23"/>
+      <Unknown index="206" dependencies="22 23"/>
+      <Unknown index="207" dependencies="22 23"/>
+      <Unknown index="208" dependencies="22 23"/>
+      <Unknown index="209" dependencies="22 23"/>
+      <Unknown index="210" dependencies="22 23"/>
+      <Unknown index="211" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="212" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="213" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="214" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="215" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="216" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="217" dependencies="22"/>
+      <Unknown index="218" dependencies="22"/>
+      <Unknown index="219" dependencies="22"/>
+      <Unknown index="220" dependencies="22"/>
+      <Unknown index="221" dependencies="22"/>
+      <Unknown index="222" dependencies="22"/>
+      <Unknown index="223" dependencies="22"/>
+      <Unknown index="224" dependencies="22 23"/>
+      <Unknown index="225" dependencies="22 23"/>
+      <Unknown index="226" dependencies="22 23"/>
+      <Unknown index="227" dependencies="22 23"/>
+      <Unknown index="228" dependencies="22 23"/>
+      <Unknown index="229" dependencies="22 23"/>
+      <Unknown index="230" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="231" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="232" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="233" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="234" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="235" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="236" dependencies="22"/>
+      <Unknown index="237" dependencies="22"/>
+      <Unknown index="238" dependencies="22"/>
+      <Unknown index="239" dependencies="22"/>
+      <Unknown index="240" dependencies="22"/>
+      <Unknown index="241" dependencies="22"/>
+      <Unknown index="242" dependencies="22"/>
+      <Unknown index="243" dependencies="22 23"/>
+      <Unknown index="244" dependencies="22 23"/>
+      <Unknown index="245" dependencies="22 23"/>
+      <Unknown index="246" dependencies="22 23"/>
+      <Unknown index="247" dependencies="22 23"/>
+      <Unknown index="248" dependencies="22 23"/>
+      <Unknown index="249" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="250" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="251" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="252" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="253" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="254" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="255" dependencies="22"/>
+      <Unknown index="256" dependencies="22"/>
+      <Unknown index="257" dependencies="22"/>
+      <Unknown index="258" dependencies="22"/>
+      <Unknown index="259" dependencies="22"/>
+      <Unknown index="260" dependencies="22"/>
+      <Unknown index="261" dependencies="22"/>
+      <Unknown index="262" dependencies="22 23"/>
+      <Unknown index="263" dependencies="22 23"/>
+      <Unknown index="264" dependencies="22 23"/>
+      <Unknown index="265" dependencies="22 23"/>
+      <Unknown index="266" dependencies="22 23"/>
+      <Unknown index="267" dependencies="22 23"/>
+      <Unknown index="268" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="269" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="270" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="271" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="272" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="273" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="274" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="275" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="276" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="277" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="278" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="279" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="280" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="281" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="282" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="283" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="284" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="285" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
       <Unknown index="286" dependencies=""/>
-      <Unknown index="287" dependencies=""/>
-      <Unknown index="288" dependencies=""/>
-      <Unknown index="289" dependencies=""/>
-      <Unknown index="290" dependencies=""/>
-      <Unknown index="291" dependencies=""/>
-      <Unknown index="292" dependencies=""/>
-      <Unknown index="293" dependencies=""/>
-      <Unknown index="294" dependencies=""/>
-      <Unknown index="295" dependencies=""/>
-      <Unknown index="296" dependencies=""/>
-      <Unknown index="297" dependencies=""/>
-      <Unknown index="298" dependencies=""/>
-      <Unknown index="299" dependencies=""/>
-      <Unknown index="300" dependencies=""/>
-      <Unknown index="301" dependencies=""/>
-      <Unknown index="302" dependencies=""/>
-      <Unknown index="303" dependencies=""/>
-      <Unknown index="304" dependencies=""/>
-      <Unknown index="305" dependencies=""/>
-      <Unknown index="306" dependencies=""/>
-      <Unknown index="307" dependencies=""/>
-      <Unknown index="308" dependencies=""/>
-      <Unknown index="309" dependencies=""/>
-      <Unknown index="310" dependencies=""/>
+      <Unknown index="287" dependencies="22"/>
+      <Unknown index="288" dependencies="22"/>
+      <Unknown index="289" dependencies="22"/>
+      <Unknown index="290" dependencies="22 23"/>
+      <Unknown index="291" dependencies="22 23"/>
+      <Unknown index="292" dependencies="22 23"/>
+      <Unknown index="293" dependencies="22"/>
+      <Unknown index="294" dependencies="22"/>
+      <Unknown index="295" dependencies="22"/>
+      <Unknown index="296" dependencies="22"/>
+      <Unknown index="297" dependencies="22"/>
+      <Unknown index="298" dependencies="22"/>
+      <Unknown index="299" dependencies="22 23"/>
+      <Unknown index="300" dependencies="22 23"/>
+      <Unknown index="301" dependencies="22 23"/>
+      <Unknown index="302" dependencies="22 23"/>
+      <Unknown index="303" dependencies="22 23"/>
+      <Unknown index="304" dependencies="22 23"/>
+      <Unknown index="305" dependencies="22 23"/>
+      <Unknown index="306" dependencies="22 23"/>
+      <Unknown index="307" dependencies="22 23"/>
+      <Unknown index="308" dependencies="22 23"/>
+      <Unknown index="309" dependencies="22 23"/>
+      <Unknown index="310" dependencies="22 23"/>
       <Unknown index="311" dependencies=""/>
       <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies=""/>
+      <Unknown index="327" dependencies=""/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies=""/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies="22"/>
+      <Unknown index="333" dependencies="22"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="35" dependencies="1 11 22"/>
@@ -1559,8 +1643,29 @@
       <Unknown index="308" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
       <Unknown index="309" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
       <Unknown index="310" dependencies="1 2 3 4 5 6 7 11 12 20 21 22 23"/>
-      <Unknown index="311" dependencies="1 2 3 11 22"/>
-      <Unknown index="312" dependencies="1 2 3 11 22"/>
+      <Unknown index="311" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="312" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="313" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="314" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="315" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="316" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="317" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="318" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="319" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="320" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="321" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="322" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="323" dependencies="1 2 3 6 7 11 22"/>
+      <Unknown index="324" dependencies="1 2 3 6 7 11 22"/>
+      <Unknown index="325" dependencies="1 2 3 6 7 11 22"/>
+      <Unknown index="326" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="327" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="328" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="329" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="330" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="331" dependencies="1 2 3 4 5 6 7 11 22"/>
+      <Unknown index="332" dependencies="1 2 3 11 22"/>
+      <Unknown index="333" dependencies="1 2 3 11 22"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -54,6 +54,7 @@ use crate::mechanisms::double_hoop::{
 };
 use crate::mechanisms::sle3;
 use crate::model::{BuildError, Data, Model, Placement};
+use crate::screw::Wrench;
 use nalgebra::Vector3;
 
 /// What a parameter influences, so that the model structure can state exact dependencies.
@@ -875,7 +876,7 @@ pub const PER_BODY: usize = 19;
 /// The coupling outputs of SPEC §4, in layout order after the bodies: in the base frame B,
 /// about its origin, SI units (see [`crate::dynamics::base`]). The mechanism's two deployment
 /// measures ([`Mechanism::measures`]) follow them.
-pub const COUPLING_QUANTITIES: [BodyQuantity; 11] = [
+pub const COUPLING_QUANTITIES: [BodyQuantity; 17] = [
     BodyQuantity {
         name: "base.force",
         len: 3,
@@ -959,10 +960,67 @@ pub const COUPLING_QUANTITIES: [BodyQuantity; 11] = [
         description: "angular momentum of the mechanism about B's origin relative to B, base \
                       frame B",
     },
+    BodyQuantity {
+        name: "base.meanForce",
+        len: 3,
+        unit: "N",
+        order: 2,
+        description: "mean of base.force over the step just completed, end-stop impulses \
+                      included (the momentum delivered to the base over the step divided by its \
+                      length; base.force itself at initialization), base frame B",
+    },
+    BodyQuantity {
+        name: "base.meanTorque",
+        len: 3,
+        unit: "N.m",
+        order: 2,
+        description: "mean of base.torque over the step just completed, end-stop impulses \
+                      included (base.torque itself at initialization), base frame B",
+    },
+    BodyQuantity {
+        name: "base.meanBiasForce",
+        len: 3,
+        unit: "N",
+        order: 2,
+        description: "mean of base.biasForce over the step just completed, end-stop impulses \
+                      included (base.biasForce itself at initialization): connect to a bus's \
+                      force in the momentum-exact effector wiring, base frame B",
+    },
+    BodyQuantity {
+        name: "base.meanBiasTorque",
+        len: 3,
+        unit: "N.m",
+        order: 2,
+        description: "mean of base.biasTorque over the step just completed, end-stop impulses \
+                      included (base.biasTorque itself at initialization), base frame B",
+    },
+    BodyQuantity {
+        name: "meanCom",
+        len: 3,
+        unit: "m",
+        order: 0,
+        description: "mean centre of mass over the step just completed (com itself at \
+                      initialization), base frame B",
+    },
+    BodyQuantity {
+        name: "meanInertia",
+        len: 6,
+        unit: "kg.m2",
+        order: 0,
+        description: "mean inertia tensor about B's origin over the step just completed \
+                      (inertia itself at initialization), elements as inertia",
+    },
 ];
 
+/// Index in [`COUPLING_QUANTITIES`] of the first step mean (`base.meanForce`); the step means
+/// ([`base::StepMean`]) fill the rest of the table.
+pub const STEP_MEAN_QUANTITY: usize = 11;
+
+/// Number of values of the step means (the tail of [`COUPLING_QUANTITIES`]).
+pub const STEP_MEAN_LEN: usize = 21;
+
 /// Values of the coupling block: [`COUPLING_QUANTITIES`] then the two deployment measures.
-pub const COUPLING_LEN: usize = 39;
+pub const COUPLING_LEN: usize = 60;
 
 /// Slots of the drive quantities at the start of the output layout.
 pub mod slot {
@@ -1005,6 +1063,12 @@ impl OutputLayout {
     pub fn coupling_slot(&self, q: usize, i: usize) -> usize {
         let offset: usize = COUPLING_QUANTITIES.iter().take(q).map(|x| x.len).sum();
         self.coupling_start() + offset + i
+    }
+
+    /// The slots of the step means ([`step_mean_values`] order).
+    pub fn step_mean_slots(&self) -> std::ops::Range<usize> {
+        let start = self.coupling_slot(STEP_MEAN_QUANTITY, 0);
+        start..start + STEP_MEAN_LEN
     }
 
     /// Whether the layout is empty (never: the drive slots are always there).
@@ -1124,12 +1188,14 @@ impl Simulation {
     /// is unchanged.
     pub fn evaluate(&mut self, q: f64, qd: f64, qdd: f64, out: &mut [f64]) -> Result<(), SimError> {
         self.evaluate_moving(q, qd, qdd, &BaseMotion::default(), out)
+            .map(|_| ())
     }
 
     /// As [`Simulation::evaluate`] on a base moving with `base` (SPEC §4): the torque and the
     /// base wrench include the inertial loads of the base's motion; the kinematic outputs and
     /// the kinetic energy are relative to the base frame B. A zero `base` gives the fixed-base
-    /// outputs bit for bit.
+    /// outputs bit for bit. Returns the mass properties and momenta relative to B with their
+    /// rates (what [`base::step_mean`] takes at the ends of a step).
     pub fn evaluate_moving(
         &mut self,
         q: f64,
@@ -1137,7 +1203,7 @@ impl Simulation {
         qdd: f64,
         base: &BaseMotion,
         out: &mut [f64],
-    ) -> Result<(), SimError> {
+    ) -> Result<MassProperties, SimError> {
         finite("angle", q)?;
         finite("speed", qd)?;
         finite("accel", qdd)?;
@@ -1198,7 +1264,7 @@ impl Simulation {
         }
         let measures = (self.measure)(&data.placement);
         tail.copy_from_slice(&coupling_block(&sums, base, measures));
-        Ok(())
+        Ok(sums.mass_properties())
     }
 
     /// A torque-driven state at time `t0`, angle `q0` (rad) and rate `qd0` (rad/s), under
@@ -1267,10 +1333,28 @@ fn coupling_block(
     let (c, cr, p, h) = (mp.com, mp.com_rate, mp.momentum, mp.angular_momentum);
     let i6 = MassProperties::inertia6(&mp.inertia);
     let ir6 = MassProperties::inertia6(&mp.inertia_rate);
-    [
+    let mut block = [0.0; COUPLING_LEN];
+    let head = [
         f.x, f.y, f.z, n.x, n.y, n.z, fb.x, fb.y, fb.z, nb.x, nb.y, nb.z, mp.mass, c.x, c.y, c.z,
         cr.x, cr.y, cr.z, i6[0], i6[1], i6[2], i6[3], i6[4], i6[5], ir6[0], ir6[1], ir6[2], ir6[3],
-        ir6[4], ir6[5], p.x, p.y, p.z, h.x, h.y, h.z, m1, m2,
+        ir6[4], ir6[5], p.x, p.y, p.z, h.x, h.y, h.z,
+    ];
+    block[..head.len()].copy_from_slice(&head);
+    // Before any step the step means are the instantaneous values.
+    let mean = base::StepMean::instantaneous(&mp, &Wrench::new(n, f), &Wrench::new(nb, fb));
+    block[head.len()..head.len() + STEP_MEAN_LEN].copy_from_slice(&step_mean_values(&mean));
+    block[COUPLING_LEN - 2] = m1;
+    block[COUPLING_LEN - 1] = m2;
+    block
+}
+
+/// The step means in their output order (the tail of [`COUPLING_QUANTITIES`]).
+pub fn step_mean_values(m: &base::StepMean) -> [f64; STEP_MEAN_LEN] {
+    let i6 = MassProperties::inertia6(&m.inertia);
+    let (f, n, bf, bn, c) = (m.force, m.torque, m.bias_force, m.bias_torque, m.com);
+    [
+        f.x, f.y, f.z, n.x, n.y, n.z, bf.x, bf.y, bf.z, bn.x, bn.y, bn.z, c.x, c.y, c.z, i6[0],
+        i6[1], i6[2], i6[3], i6[4], i6[5],
     ]
 }
 
@@ -1295,6 +1379,15 @@ mod tests {
         assert_eq!(l.body_slot(0, 0, 0), slot::DRIVE_SLOTS);
         let c: usize = COUPLING_QUANTITIES.iter().map(|q| q.len).sum();
         assert_eq!(c + 2, COUPLING_LEN);
+        let means: usize = COUPLING_QUANTITIES[STEP_MEAN_QUANTITY..]
+            .iter()
+            .map(|q| q.len)
+            .sum();
+        assert_eq!(means, STEP_MEAN_LEN);
+        assert_eq!(
+            COUPLING_QUANTITIES[STEP_MEAN_QUANTITY].name,
+            "base.meanForce"
+        );
         assert_eq!(l.coupling_slot(COUPLING_QUANTITIES.len(), 1), l.len() - 1);
     }
 

@@ -817,10 +817,15 @@ impl VariableTable {
                         let name = q.map_or("measure", |q| q.name);
                         let order = q.map_or(0, |q| q.order);
                         let classes = match name {
-                            "base.force" | "base.torque" | "base.biasForce" | "base.biasTorque" => {
-                                vec![Geometry, Section, Mass, Gravity]
-                            }
-                            "inertia" | "inertiaRate" | "angularMomentum" => {
+                            "base.force"
+                            | "base.torque"
+                            | "base.biasForce"
+                            | "base.biasTorque"
+                            | "base.meanForce"
+                            | "base.meanTorque"
+                            | "base.meanBiasForce"
+                            | "base.meanBiasTorque" => vec![Geometry, Section, Mass, Gravity],
+                            "inertia" | "inertiaRate" | "angularMomentum" | "meanInertia" => {
                                 vec![Geometry, Section, Mass]
                             }
                             "measure" => vec![Geometry],
@@ -883,6 +888,75 @@ impl VariableTable {
             out.push((k, deps));
         }
         out
+    }
+}
+
+impl VariableTable {
+    /// `<Outputs>` with their dependencies: the 0-based index of each output and the 0-based
+    /// indices of the inputs it depends on at a communication point, where the outputs are
+    /// direct feedthrough (an input set after `fmi2DoStep` is reflected by the outputs read
+    /// next, see `fmi2::instance`). The union over both drive modes: motion-driven, the motion
+    /// at the point is the motion inputs (so an output depends on `angle_in` at position level,
+    /// on `speed_in` too at velocity level, on every motion and base input at acceleration
+    /// level); torque-driven, the state is fixed and only the acceleration level responds (to
+    /// `torque_in` and the base inputs), and the applied `torque` to `torque_in`. The step means
+    /// describe the step just completed and depend on no input at the point; neither do `mass`,
+    /// `dof` and the end-stop outputs.
+    pub fn output_dependencies(&self) -> Vec<(usize, Vec<usize>)> {
+        use InputSlot::*;
+        let input = |s: InputSlot| self.vr_of(Role::Input(s)).map(|v| v as usize);
+        let base_inputs = self
+            .vars
+            .iter()
+            .filter(|v| matches!(v.role, Role::BaseInput(_)))
+            .map(|v| v.vr as usize);
+        let level = |order: u8| -> Vec<usize> {
+            let mut d: Vec<usize> = [Angle, Speed, Accel]
+                .into_iter()
+                .take(order as usize + 1)
+                .filter_map(input)
+                .collect();
+            if order == 2 {
+                d.extend(input(Torque));
+                d.extend(base_inputs.clone());
+            }
+            d
+        };
+        let coupling_start = self.layout.coupling_start();
+        self.outputs()
+            .into_iter()
+            .map(|k| {
+                let mut deps = match self.vars[k].role {
+                    Role::Output(slot::ANGLE) | Role::Output(slot::POTENTIAL) => level(0),
+                    Role::Output(slot::SPEED) | Role::Output(slot::KINETIC) => level(1),
+                    Role::Output(slot::ACCEL) => {
+                        let mut d: Vec<usize> = input(Accel).into_iter().collect();
+                        d.extend(input(Torque));
+                        d.extend(base_inputs.clone());
+                        d
+                    }
+                    Role::Output(slot::TORQUE) => level(2),
+                    Role::Output(s) if s >= coupling_start => {
+                        match coupling_quantity(&self.layout, s) {
+                            None => level(0),
+                            Some(q) if q.name == "mass" => vec![],
+                            Some(q)
+                                if q.name.starts_with("base.mean")
+                                    || q.name.starts_with("mean") =>
+                            {
+                                vec![]
+                            }
+                            Some(q) => level(q.order),
+                        }
+                    }
+                    Role::Output(s) => level(quantity_order(&self.layout, s)),
+                    _ => vec![],
+                };
+                deps.sort_unstable();
+                deps.dedup();
+                (k, deps)
+            })
+            .collect()
     }
 }
 

@@ -44,6 +44,15 @@ impl BaseMotion {
             && self.alpha == Vector3::zeros()
             && self.accel == Vector3::zeros()
     }
+
+    /// The motion `dt` (s) later with the angular velocity carried by the angular acceleration,
+    /// `ω + α dt`, and both accelerations held.
+    pub fn carried(&self, dt: f64) -> Self {
+        Self {
+            omega: self.omega + self.alpha * dt,
+            ..*self
+        }
+    }
 }
 
 /// Mass properties and momenta of the mechanism (every body but the base), in B about its origin,
@@ -64,6 +73,11 @@ pub struct MassProperties {
     pub momentum: Vector3<f64>,
     /// Angular momentum about B's origin relative to B (N·m·s).
     pub angular_momentum: Vector3<f64>,
+    /// Rate of the relative linear momentum, `Σ m a_c` (N).
+    pub momentum_rate: Vector3<f64>,
+    /// Rate of the relative angular momentum about B's origin,
+    /// `Σ c × m a_c + I_c α_r + ω_r × I_c ω_r` (N·m).
+    pub angular_momentum_rate: Vector3<f64>,
 }
 
 impl MassProperties {
@@ -105,6 +119,8 @@ pub struct CouplingSums {
     second_rate: f64,
     rate_half: Matrix3<f64>,
     angular_momentum: Vector3<f64>,
+    momentum_rate: Vector3<f64>,
+    angular_momentum_rate: Vector3<f64>,
     /// Σ of the wrenches `[n; f]` the bodies need (about B's origin).
     moment: Vector3<f64>,
     force: Vector3<f64>,
@@ -122,6 +138,8 @@ impl Default for CouplingSums {
             second_rate: 0.0,
             rate_half: Matrix3::zeros(),
             angular_momentum: Vector3::zeros(),
+            momentum_rate: Vector3::zeros(),
+            angular_momentum_rate: Vector3::zeros(),
             moment: Vector3::zeros(),
             force: Vector3::zeros(),
         }
@@ -153,11 +171,15 @@ impl CouplingSums {
         ]);
         self.rate_half += wx_ic - mv * c.transpose();
         self.angular_momentum += c.cross(&mv) + icw;
+        let ma = m.com_acceleration * mass;
+        let alpha = m.twist_derivative.angular();
+        let (ic_alpha, gyro) = (ic * alpha, w.cross(&icw));
+        self.momentum_rate += ma;
+        self.angular_momentum_rate += c.cross(&ma) + ic_alpha + gyro;
         let (n, f) = if base.is_zero() {
             // `moving_wrench` with the base terms (all exactly zero) left out.
             let f = (m.com_acceleration - model.gravity) * mass;
-            let alpha = m.twist_derivative.angular();
-            (c.cross(&f) + ic * alpha + w.cross(&icw), f)
+            (c.cross(&f) + ic_alpha + gyro, f)
         } else {
             let wr = moving_wrench(model, si, m, base);
             (wr.moment(), wr.force())
@@ -183,6 +205,8 @@ impl CouplingSums {
                 + self.rate_half.transpose(),
             momentum: self.first_rate,
             angular_momentum: self.angular_momentum,
+            momentum_rate: self.momentum_rate,
+            angular_momentum_rate: self.angular_momentum_rate,
         }
     }
 
@@ -273,4 +297,125 @@ pub fn inverse_dynamics_moving(
 /// joint that touches it (a drive on such a joint included).
 pub fn base_wrench(model: &Model, data: &Data, qd: f64, qdd: f64, base: &BaseMotion) -> Wrench {
     coupling_sums(model, data, qd, qdd, base).base_wrench()
+}
+
+/// The means over one communication step of the interface wrenches and of the mass
+/// properties (SPEC §4's step means): what the mechanism delivered to the base over the step,
+/// divided by its length, end-stop impulses included; in B, about its origin.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepMean {
+    /// Mean force on the base (N): the mean of `base.force`.
+    pub force: Vector3<f64>,
+    /// Mean torque about B's origin (N·m): the mean of `base.torque`.
+    pub torque: Vector3<f64>,
+    /// Mean bias force (N): the mean of `base.biasForce`.
+    pub bias_force: Vector3<f64>,
+    /// Mean bias torque (N·m): the mean of `base.biasTorque`.
+    pub bias_torque: Vector3<f64>,
+    /// Mean centre of mass (m).
+    pub com: Vector3<f64>,
+    /// Mean inertia tensor about B's origin (kg·m²).
+    pub inertia: Matrix3<f64>,
+}
+
+impl StepMean {
+    /// The "means" over an empty step: the instantaneous values at one state, with the
+    /// instantaneous wrench `wrench` and bias wrench `bias` (`[torque; force]`).
+    pub fn instantaneous(mp: &MassProperties, wrench: &Wrench, bias: &Wrench) -> Self {
+        Self {
+            force: wrench.force(),
+            torque: wrench.moment(),
+            bias_force: bias.force(),
+            bias_torque: bias.moment(),
+            com: mp.com,
+            inertia: mp.inertia,
+        }
+    }
+}
+
+/// `∫₀ʰ f dt` from the values and rates of `f` at both ends (the two-point Hermite rule,
+/// exact for cubics; error `h⁵ f⁗ / 720`).
+fn hermite<T>(h: f64, fa: T, fb: T, da: T, db: T) -> T
+where
+    T: Copy
+        + std::ops::Add<Output = T>
+        + std::ops::Sub<Output = T>
+        + std::ops::Mul<f64, Output = T>,
+{
+    (fa + fb) * (0.5 * h) + (da - db) * (h * h / 12.0)
+}
+
+/// The step means ([`StepMean`]) over a step of length `h` (s) from the state `a` to the state
+/// `b` (the mass properties and momenta relative to B at the step's ends, [`MassProperties`],
+/// with the rates of the momenta), on a base whose angular velocity is
+/// `ω(τ) = base.omega + base.alpha τ` and whose accelerations `base.alpha`, `base.accel` are
+/// held over the step, under gravity `g` (in B).
+///
+/// From the momentum balance of the mechanism rather than a quadrature of the wrench: with
+/// `L = I_O ω + h` (the angular momentum about B's origin but for the part `m c × v_O`, which
+/// cancels) the bias wrench is `[−(L̇ − I_O α + ω × L) + m c × g; −(ṗ + 2 ω × p + ω × (ω × m c)) + m g]`
+/// ([`CouplingSums`]; `p = m ċ`), so its integral over the step is
+///
+/// - torque: `−[ΔL − (∫I_O) α + ∫ω × L] + (∫m c) × g`,
+/// - force: `−[Δp + 2 Δ(ω × m c) − 2 α × ∫m c + ∫ω × (ω × m c)] + m g h`,
+///
+/// and the full wrench's subtracts the rigid-body part `[(∫I_O) α + (∫m c) × a_O; m a_O h + α × ∫m c]`.
+/// The differences `Δ` are exact, so any impulse inside the step (an end stop: a jump of the
+/// relative momenta `p`, `h`) is in the means in full; the integrals of the smooth terms
+/// (`∫m c`, `∫I_O`, `∫ω × L`, `∫ω × (ω × m c)`) are the two-point Hermite rule on the values and
+/// rates at the ends, fourth order (exact for cubics). They vanish on a fixed base without
+/// gravity, where the means are exactly `−Δ[h; p] / h`.
+pub fn step_mean(
+    a: &MassProperties,
+    b: &MassProperties,
+    h: f64,
+    base: &BaseMotion,
+    g: &Vector3<f64>,
+) -> StepMean {
+    let m = b.mass;
+    let (w0, al, acc) = (base.omega, base.alpha, base.accel);
+    let w1 = w0 + al * h;
+    let (mc_a, mc_b) = (a.com * m, b.com * m);
+    // ∫ m c dt (its rate is the relative momentum p) and ∫ I_O dt.
+    let mc_int = hermite(h, mc_a, mc_b, a.momentum, b.momentum);
+    let i_int = hermite(h, a.inertia, b.inertia, a.inertia_rate, b.inertia_rate);
+    // L = I_O ω + h, f = ω × L, ḟ = α × L + ω × (İ_O ω + I_O α + ḣ).
+    let ang = |s: &MassProperties, w: &Vector3<f64>| {
+        let l = s.inertia * w + s.angular_momentum;
+        let l_rate = s.inertia_rate * w + s.inertia * al + s.angular_momentum_rate;
+        (l, w.cross(&l), al.cross(&l) + w.cross(&l_rate))
+    };
+    let (l_a, f_a, fd_a) = ang(a, &w0);
+    let (l_b, f_b, fd_b) = ang(b, &w1);
+    // u = ω × (ω × m c), u̇ = α × (ω × m c) + ω × (α × m c) + ω × (ω × p).
+    let lin = |mc: &Vector3<f64>, p: &Vector3<f64>, w: &Vector3<f64>| {
+        let wmc = w.cross(mc);
+        (
+            w.cross(&wmc),
+            al.cross(&wmc) + w.cross(&al.cross(mc)) + w.cross(&w.cross(p)),
+        )
+    };
+    let (u_a, ud_a) = lin(&mc_a, &a.momentum, &w0);
+    let (u_b, ud_b) = lin(&mc_b, &b.momentum, &w1);
+    let bias_torque_int =
+        -((l_b - l_a) - i_int * al + hermite(h, f_a, f_b, fd_a, fd_b)) + mc_int.cross(g);
+    let bias_force_int = -((b.momentum - a.momentum) + (w1.cross(&mc_b) - w0.cross(&mc_a)) * 2.0
+        - al.cross(&mc_int) * 2.0
+        + hermite(h, u_a, u_b, ud_a, ud_b))
+        + g * (m * h);
+    let (bias_force, bias_torque) = (bias_force_int / h, bias_torque_int / h);
+    let mc_mean = mc_int / h;
+    let i_mean = i_int / h;
+    StepMean {
+        force: bias_force - (acc * m + al.cross(&mc_mean)),
+        torque: bias_torque - (i_mean * al + mc_mean.cross(&acc)),
+        bias_force,
+        bias_torque,
+        com: if m > 0.0 {
+            mc_mean / m
+        } else {
+            Vector3::zeros()
+        },
+        inertia: i_mean,
+    }
 }

@@ -19,6 +19,7 @@ use super::eom_terms;
 use super::integrate::{Point, Segment, Tolerances, dopri5_step, initial_step, next_step};
 use crate::kinematics::{Evaluator, KinematicsError};
 use crate::model::{Data, Model};
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 /// Torques added at the drive joint by its actuator and bearing, as functions of `(q, q̇)`.
@@ -196,13 +197,19 @@ pub enum ForwardError {
     },
 }
 
-/// The inputs of forward dynamics, held constant between communication points.
+/// The inputs of forward dynamics between communication points: the torque and the base's
+/// angular and linear accelerations are held; the base's angular velocity is carried with its
+/// acceleration, `ω(t) = base.omega + base.alpha (t − base_time)` (so that the base motion the
+/// mechanism sees over a step is consistent to second order: see [`super::base`]).
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct DriveInputs {
     /// Applied drive torque (N·m), added to the drive model's.
     pub torque: f64,
-    /// Motion of the base (zero: fixed base).
+    /// Motion of the base at `base_time` (zero: fixed base).
     pub base: BaseMotion,
+    /// The time (s) at which `base.omega` holds; 0 when `base.alpha` is zero (then it does not
+    /// matter, and equal inputs compare equal at any time).
+    pub base_time: f64,
 }
 
 impl DriveInputs {
@@ -211,12 +218,39 @@ impl DriveInputs {
         Self {
             torque,
             base: BaseMotion::default(),
+            base_time: 0.0,
+        }
+    }
+
+    /// `torque` and the base motion `base` given at time `t` (s), carried from there.
+    pub fn new(torque: f64, base: BaseMotion, t: f64) -> Self {
+        let base_time = if base.alpha == Vector3::zeros() {
+            0.0
+        } else {
+            t
+        };
+        Self {
+            torque,
+            base,
+            base_time,
+        }
+    }
+
+    /// The inputs with the base motion at time `t`: `ω = base.omega + base.alpha (t −
+    /// base_time)`, the rest unchanged (exactly `self` when `base.alpha` is zero).
+    pub fn at(&self, t: f64) -> Self {
+        if self.base.alpha == Vector3::zeros() {
+            return *self;
+        }
+        Self {
+            base: self.base.carried(t - self.base_time),
+            ..*self
         }
     }
 
     fn check(&self) -> Result<(), ForwardError> {
         let b = &self.base;
-        let all = [self.torque]
+        let all = [self.torque, self.base_time]
             .into_iter()
             .chain(b.omega.iter().copied())
             .chain(b.alpha.iter().copied())
@@ -529,7 +563,14 @@ impl ForwardState {
             p.q = map.stops(&cfg.stops).0;
             p.qd = 0.0;
         } else if qd_angle == 0.0 && cfg.drive.coulomb > 0.0 {
-            let ts = static_torque(model, data, kin, cfg, &self.inputs, map.angle_of(&p).q)?;
+            let ts = static_torque(
+                model,
+                data,
+                kin,
+                cfg,
+                &self.inputs.at(p.t),
+                map.angle_of(&p).q,
+            )?;
             self.stuck = ts.abs() <= cfg.drive.coulomb;
             self.friction_sign = if self.stuck { 0.0 } else { ts.signum() };
         } else {
@@ -549,7 +590,7 @@ impl ForwardState {
                 data,
                 kin,
                 cfg,
-                &self.inputs,
+                &self.inputs.at(p.t),
                 p.q,
                 p.qd,
                 self.friction_sign,
@@ -610,7 +651,7 @@ pub fn advance(
                 // Break loose when the torques at rest exceed the friction (inputs change only at
                 // restarts, and q is constant while stuck, so checking here suffices).
                 let q = map.angle_of(&s.seg.b).q;
-                let ts = static_torque(model, data, kin, cfg, &s.inputs, q)?;
+                let ts = static_torque(model, data, kin, cfg, &s.inputs.at(s.seg.b.t), q)?;
                 if ts.abs() > cfg.drive.coulomb {
                     let p = s.seg.b;
                     s.stuck = false;
@@ -644,7 +685,7 @@ pub fn advance(
         let sign = s.friction_sign;
         let inputs = s.inputs;
         let mut f =
-            |_t: f64, x: f64, xd: f64| map.accel(model, data, kin, cfg, &inputs, x, xd, sign);
+            |t: f64, x: f64, xd: f64| map.accel(model, data, kin, cfg, &inputs.at(t), x, xd, sign);
         let (b, err) = loop {
             if h < cfg.tol.h_min {
                 return Err(ForwardError::StepTooSmall { t: a.t, h });
@@ -833,7 +874,14 @@ fn apply_event(
         qd: 0.0,
         qdd: 0.0,
     };
-    let ts = static_torque(model, data, kin, cfg, &s.inputs, map.angle_of(&end).q)?;
+    let ts = static_torque(
+        model,
+        data,
+        kin,
+        cfg,
+        &s.inputs.at(end.t),
+        map.angle_of(&end).q,
+    )?;
     let kind = if ts.abs() <= cfg.drive.coulomb {
         EventKind::Stuck
     } else {

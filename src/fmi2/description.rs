@@ -45,6 +45,8 @@ pub struct Header<'a> {
     pub default_experiment: (f64, f64, f64),
     /// `maxOutputDerivativeOrder` (what `fmi2GetRealOutputDerivatives` provides).
     pub max_output_derivative_order: u32,
+    /// `canInterpolateInputs` (whether `fmi2SetRealInputDerivatives` has an effect).
+    pub can_interpolate_inputs: bool,
 }
 
 /// A variable table that [`render`] can describe: header, variables (value reference
@@ -68,6 +70,14 @@ pub trait Describe {
             .map(|(k, _)| k)
             .collect()
     }
+    /// `<Outputs>` with the 0-based indices of the inputs each depends on at a communication
+    /// point (direct feedthrough); by default none (outputs change only in `fmi2DoStep`).
+    fn output_dependencies(&self) -> Vec<(usize, Vec<usize>)> {
+        self.outputs()
+            .into_iter()
+            .map(|k| (k, Vec::new()))
+            .collect()
+    }
 }
 
 impl Describe for VariableTable {
@@ -79,6 +89,8 @@ impl Describe for VariableTable {
             description: m.description,
             default_experiment: (m.start_time, m.stop_time, m.step_size),
             max_output_derivative_order: 2,
+            // The derivatives of the motion inputs (a jerk): see `fmi2::instance`.
+            can_interpolate_inputs: true,
         }
     }
     fn variables(&self) -> &[Variable<Self::Role>] {
@@ -89,6 +101,9 @@ impl Describe for VariableTable {
     }
     fn outputs(&self) -> Vec<usize> {
         VariableTable::outputs(self)
+    }
+    fn output_dependencies(&self) -> Vec<(usize, Vec<usize>)> {
+        VariableTable::output_dependencies(self)
     }
 }
 
@@ -101,6 +116,7 @@ impl Describe for BusTable {
             default_experiment: busvars::DEFAULT_EXPERIMENT,
             // No fmi2GetRealOutputDerivatives: alpha and accel are outputs themselves.
             max_output_derivative_order: 0,
+            can_interpolate_inputs: false,
         }
     }
     fn variables(&self) -> &[Variable<Self::Role>] {
@@ -212,8 +228,9 @@ fn render_with_guid<T: Describe + ?Sized>(table: &T, guid: &str) -> String {
     );
     let _ = writeln!(
         x,
-        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="{}" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="{}" maxOutputDerivativeOrder="{}" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
         esc(m.model_identifier),
+        m.can_interpolate_inputs,
         m.max_output_derivative_order
     );
     let _ = writeln!(x, "  <UnitDefinitions>");
@@ -315,10 +332,14 @@ fn render_with_guid<T: Describe + ?Sized>(table: &T, guid: &str) -> String {
     let _ = writeln!(x, "  </ModelVariables>");
     let _ = writeln!(x, "  <ModelStructure>");
     let _ = writeln!(x, "    <Outputs>");
-    for k in table.outputs() {
-        // No output depends on an input at the same communication point: outputs change
-        // only in fmi2DoStep (see `fmi2::instance`), so the dependency list is empty.
-        let _ = writeln!(x, r#"      <Unknown index="{}" dependencies=""/>"#, k + 1);
+    for (k, deps) in table.output_dependencies() {
+        let d: Vec<String> = deps.iter().map(|i| (i + 1).to_string()).collect();
+        let _ = writeln!(
+            x,
+            r#"      <Unknown index="{}" dependencies="{}"/>"#,
+            k + 1,
+            d.join(" ")
+        );
     }
     let _ = writeln!(x, "    </Outputs>");
     let _ = writeln!(x, "    <InitialUnknowns>");

@@ -298,11 +298,11 @@ exports! {
         let _ = (v_unknown, n_unknown, v_known, n_known, dv_known, dv_unknown);
         guard(c, Call::GetDirectionalDerivative, |_| status_of(Err(Fmi2Error::error("not provided (providesDirectionalDerivative=\"false\")"))))
     }
-    /// `fmi2SetRealInputDerivatives` (not supported: `canInterpolateInputs="false"`; the motion
-    /// inputs carry their own rate and acceleration).
+    /// `fmi2SetRealInputDerivatives`: a mechanism's jerk and snap of the motion inputs
+    /// (`canInterpolateInputs="true"`); not supported by the bus.
     "fmi2SetRealInputDerivatives" => fn fmi2_set_real_input_derivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status {
-        let _ = (vr, nvr, order, value);
-        guard(c, Call::SetRealInputDerivatives, |_| status_of(Err(Fmi2Error::error("not supported (canInterpolateInputs=\"false\"): inputs are held over each step; a mechanism's motion inputs carry their own rate and acceleration (speed_in, accel_in)"))))
+        // SAFETY: `vr`, `order` and `value` hold `nvr` elements (FMI contract).
+        guard(c, Call::SetRealInputDerivatives, |i| i.set_real_input_derivatives(unsafe { slice(vr, nvr, "vr[]") }?, unsafe { slice(order, nvr, "order[]") }?, unsafe { slice(value, nvr, "value[]") }?))
     }
     /// `fmi2GetRealOutputDerivatives` of `angle` and `speed`, orders 1 and 2.
     "fmi2GetRealOutputDerivatives" => fn fmi2_get_real_output_derivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *mut fmi2Real) -> fmi2Status {

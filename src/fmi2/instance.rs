@@ -47,14 +47,15 @@ use super::common::{
 };
 use super::description;
 use super::status::{Fmi2Error, Fmi2Res};
-use crate::dynamics::base::BaseMotion;
+use super::stepping;
+use crate::dynamics::base::{self, BaseMotion, MassProperties};
 use crate::dynamics::forward::{
     Coordinate, DriveInputs, Event, EventKind, ForwardConfig, ForwardState,
 };
 use crate::dynamics::integrate::{Point, Segment};
-use crate::sim::{ForwardSettings, Mechanism, Simulation, slot};
+use crate::sim::{ForwardSettings, Mechanism, Simulation, slot, step_mean_values};
 use crate::variables::{Causality, InputSlot, Role, VarType, Variable, VariableTable};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 /// The values that make up an FMU state (everything but identity, logging and caches).
 #[derive(Clone, Debug, PartialEq)]
@@ -80,10 +81,36 @@ pub struct SavedState {
     latch_energy: f64,
     events: i32,
     outputs_pending: bool,
+    /// The motion inputs `(t, q, q̇, q̈)` of the last motion-driven step (for the jerk estimate).
+    prev_motion: Option<[f64; 4]>,
+    /// The jerk and snap given by `fmi2SetRealInputDerivatives` for the next step.
+    jerk_in: Option<f64>,
+    snap_in: Option<f64>,
+    /// The mass properties and momenta (with rates) at the end of the last step (or at
+    /// initialization): the start of the next step's means. `None` while a torque-driven step's
+    /// outputs are pending.
+    snap: Option<MassProperties>,
+    /// A torque-driven step's means not computed yet (they are, with the other lazy outputs).
+    mean_pending: Option<PendingMean>,
+    /// An input changed since the outputs were computed (direct feedthrough, module docs).
+    inputs_dirty: bool,
+}
+
+/// What a torque-driven step leaves to compute its means from when they are read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct PendingMean {
+    /// The motion `(q, q̇, q̈)` at the step's start.
+    start: [f64; 3],
+    /// Its mass properties, if they were computed.
+    start_snap: Option<MassProperties>,
+    /// The step's length (s).
+    h: f64,
+    /// The base motion at the step's start (ω carried by α over the step).
+    base: BaseMotion,
 }
 
 /// Serialized-state format version; bump it on any layout change.
-pub const STATE_FORMAT_VERSION: u32 = 3;
+pub const STATE_FORMAT_VERSION: u32 = 4;
 
 /// Real inputs stored: the four drive inputs ([`InputSlot`]) and the nine base-motion inputs
 /// (`base.omega`, `base.alpha`, `base.accel`) from [`BASE_INPUT0`].
@@ -182,6 +209,12 @@ impl Instance {
             latch_energy: 0.0,
             events: 0,
             outputs_pending: false,
+            prev_motion: None,
+            jerk_in: None,
+            snap_in: None,
+            snap: None,
+            mean_pending: None,
+            inputs_dirty: false,
         }
     }
 
@@ -314,12 +347,17 @@ impl Instance {
         self.ensure_sim(q)?;
         let mut out = std::mem::take(&mut self.v.outputs);
         let r = match self.sim.as_mut() {
-            Some(sim) => sim.evaluate_moving(q, qd, qdd, &base, &mut out),
-            None => Ok(()),
+            Some(sim) => sim.evaluate_moving(q, qd, qdd, &base, &mut out).map(Some),
+            None => Ok(None),
         };
         self.v.outputs = out;
-        r.map_err(|e| Fmi2Error::error(format!("cannot evaluate the initial state: {e}")))?;
+        let snap =
+            r.map_err(|e| Fmi2Error::error(format!("cannot evaluate the initial state: {e}")))?;
         self.v.motion = [q, qd, qdd];
+        self.v.snap = snap;
+        self.v.prev_motion = None;
+        self.v.mean_pending = None;
+        self.v.inputs_dirty = false;
         self.v.dof = self.sim.as_ref().map_or(0, |s| s.dof() as i32);
         self.v.forward = None;
         self.v.deployed = false;
@@ -341,9 +379,9 @@ impl Instance {
             .mechanism
             .forward_config(&self.v.params, &self.v.fwd)
             .map_err(|e| Fmi2Error::error(format!("torque-driven settings: {e}")))?;
-        let inputs = self.drive_inputs();
-        let torque = inputs.torque;
         let t0 = self.v.start_time;
+        let inputs = self.drive_inputs(t0);
+        let torque = inputs.torque;
         let sim = self
             .sim
             .as_mut()
@@ -353,7 +391,8 @@ impl Instance {
             .map_err(|e| Fmi2Error::error(format!("cannot start the torque-driven motion: {e}")))?;
         let mut out = self.v.outputs.clone();
         let p = st.current();
-        sim.evaluate_moving(p.q, p.qd, p.qdd, &inputs.base, &mut out)
+        let snap = sim
+            .evaluate_moving(p.q, p.qd, p.qdd, &inputs.base, &mut out)
             .map_err(|e| Fmi2Error::error(format!("cannot evaluate the initial state: {e}")))?;
         if let Some(x) = out.get_mut(slot::TORQUE) {
             *x = torque + cfg.drive.torque(p.q, p.qd, st.friction_sign);
@@ -368,6 +407,10 @@ impl Instance {
         self.v.events = 0;
         self.v.outputs_pending = false;
         self.v.outputs_valid = true;
+        self.v.snap = Some(snap);
+        self.v.prev_motion = None;
+        self.v.mean_pending = None;
+        self.v.inputs_dirty = false;
         self.cfg = Some(cfg);
         Ok(())
     }
@@ -381,7 +424,7 @@ impl Instance {
             .v
             .forward
             .ok_or_else(|| Fmi2Error::error("the torque-driven motion was not initialized"))?;
-        let inputs = self.drive_inputs();
+        let inputs = self.drive_inputs(tc);
         let torque = inputs.torque;
         let sim = self
             .sim
@@ -422,10 +465,20 @@ impl Instance {
                 *o = x;
             }
         }
+        // The means of this step are computed with the other lazy outputs, from the start
+        // state (the previous step's end) and the end state.
+        self.v.mean_pending = Some(PendingMean {
+            start: self.v.motion,
+            start_snap: self.v.snap,
+            h: t_end - tc,
+            base: inputs.base,
+        });
+        self.v.snap = None;
         self.v.forward = Some(st);
         self.v.deployed = st.latched;
         self.v.motion = [p.q, p.qd, p.qdd];
         self.v.outputs_pending = true;
+        self.v.inputs_dirty = false;
         self.v.time = t_end;
         Ok(Fmi2Res::Ok)
     }
@@ -436,31 +489,81 @@ impl Instance {
             return Ok(());
         }
         let [q, qd, qdd] = self.v.motion;
-        // The base motion the step was taken under (the inputs may have been set since).
-        let base = self.v.forward.map(|f| f.inputs.base).unwrap_or_default();
+        let t = self.v.time;
+        // The base motion the step was taken under at its end (the inputs may have been set
+        // since).
+        let base = self
+            .v
+            .forward
+            .map(|f| f.inputs.at(t).base)
+            .unwrap_or_default();
         let mut out = std::mem::take(&mut self.v.outputs);
         let torque = out.get(slot::TORQUE).copied().unwrap_or(f64::NAN);
+        let pending = self.v.mean_pending;
         let r = match self.sim.as_mut() {
-            Some(sim) => sim.evaluate_moving(q, qd, qdd, &base, &mut out),
-            None => Ok(()),
+            Some(sim) => sim
+                .evaluate_moving(q, qd, qdd, &base, &mut out)
+                .and_then(|end| {
+                    let mean = match pending {
+                        Some(pm) => {
+                            let start = match pm.start_snap {
+                                Some(s) => s,
+                                None => {
+                                    // The start's outputs were never read: its mass properties
+                                    // (relative to B, so independent of the base motion).
+                                    let [q0, qd0, qdd0] = pm.start;
+                                    let mut scratch = vec![0.0; out.len()];
+                                    sim.evaluate_moving(
+                                        q0,
+                                        qd0,
+                                        qdd0,
+                                        &BaseMotion::default(),
+                                        &mut scratch,
+                                    )?
+                                }
+                            };
+                            let g = sim.model().gravity;
+                            Some(base::step_mean(&start, &end, pm.h, &pm.base, &g))
+                        }
+                        None => None,
+                    };
+                    Ok((end, mean))
+                }),
+            None => Err(crate::sim::SimError::NonFinite {
+                what: "model",
+                value: f64::NAN,
+            }),
         };
         if let Some(x) = out.get_mut(slot::TORQUE) {
             *x = torque;
         }
+        let (end, mean) = match r {
+            Ok(x) => x,
+            Err(e) => {
+                self.v.outputs = out;
+                return Err(Fmi2Error::error(format!(
+                    "cannot evaluate the outputs at t = {}: {e}",
+                    self.v.time
+                )));
+            }
+        };
+        if let Some(m) = mean {
+            write_step_mean(&self.table, &mut out, &m);
+        }
         self.v.outputs = out;
-        r.map_err(|e| {
-            Fmi2Error::error(format!(
-                "cannot evaluate the outputs at t = {}: {e}",
-                self.v.time
-            ))
-        })?;
+        self.v.snap = Some(end);
+        self.v.mean_pending = None;
         self.v.outputs_pending = false;
         Ok(())
     }
 
-    /// The base motion set by the `base.*` inputs.
+    /// The base motion set by the `base.*` inputs (a zero of either sign is +0: the fixed
+    /// base's arithmetic, bit for bit).
     fn base_motion(&self) -> BaseMotion {
-        let x = &self.v.inputs[BASE_INPUT0..];
+        let x: Vec<f64> = self.v.inputs[BASE_INPUT0..]
+            .iter()
+            .map(|v| v + 0.0)
+            .collect();
         BaseMotion {
             omega: Vector3::new(x[0], x[1], x[2]),
             alpha: Vector3::new(x[3], x[4], x[5]),
@@ -468,12 +571,14 @@ impl Instance {
         }
     }
 
-    /// The inputs of the forward dynamics: `torque_in` and the base motion.
-    fn drive_inputs(&self) -> DriveInputs {
-        DriveInputs {
-            torque: self.v.inputs[InputSlot::Torque as usize],
-            base: self.base_motion(),
-        }
+    /// The inputs of the forward dynamics at time `t`: `torque_in` and the base motion (its
+    /// angular velocity carried by `base.alpha` from `t`).
+    fn drive_inputs(&self, t: f64) -> DriveInputs {
+        DriveInputs::new(
+            self.v.inputs[InputSlot::Torque as usize],
+            self.base_motion(),
+            t,
+        )
     }
 
     /// Makes sure the simulation exists for the current parameters (mobility at `q0`).
@@ -513,24 +618,51 @@ impl Instance {
                 self.table.mechanism.drive_symbol
             )));
         }
-        let q = qa + qv * h + 0.5 * qacc * h * h;
-        let qd = qv + qacc * h;
-        let qdd = qacc;
+        let jerk = self
+            .v
+            .jerk_in
+            .or_else(|| stepping::estimate_jerk(self.v.prev_motion, tc, qv, qacc))
+            .unwrap_or(0.0);
+        let snap_d = self.v.snap_in.unwrap_or(0.0);
+        let (q, qd, qdd) = stepping::carry(qa, qv, qacc, jerk, snap_d, h);
         if !sim.contains(q) {
             return Err(Fmi2Error::error(format!(
                 "the commanded motion reaches {} = {q} rad at t = {t_end} (angle_in + speed_in*h \
-                 + accel_in*h^2/2), outside the admissible range {}",
+                 + accel_in*h^2/2 + jerk*h^3/6), outside the admissible range {}",
                 self.table.mechanism.drive_symbol,
                 sim.describe()
             )));
         }
+        let start = self
+            .v
+            .snap
+            .ok_or_else(|| Fmi2Error::error("the motion-driven state was not initialized"))?;
+        let base_end = base.carried(h);
         let mut out = std::mem::take(&mut self.v.outputs);
         let r = match self.sim.as_mut() {
-            Some(s) => s.evaluate_moving(q, qd, qdd, &base, &mut out),
-            None => Ok(()),
+            Some(s) => s
+                .evaluate_moving(q, qd, qdd, &base_end, &mut out)
+                .map(|end| (end, s.model().gravity)),
+            None => Err(crate::sim::SimError::NonFinite {
+                what: "model",
+                value: f64::NAN,
+            }),
         };
+        let (end, g) = match r {
+            Ok(x) => x,
+            Err(e) => {
+                self.v.outputs = out;
+                return Err(Fmi2Error::error(format!("step to t = {t_end}: {e}")));
+            }
+        };
+        let mean = base::step_mean(&start, &end, h, &base, &g);
+        write_step_mean(&self.table, &mut out, &mean);
         self.v.outputs = out;
-        r.map_err(|e| Fmi2Error::error(format!("step to t = {t_end}: {e}")))?;
+        self.v.snap = Some(end);
+        self.v.prev_motion = Some([tc, qa, qv, qacc]);
+        self.v.jerk_in = None;
+        self.v.snap_in = None;
+        self.v.inputs_dirty = false;
         self.v.motion = [q, qd, qdd];
         self.v.time = t_end;
         Ok(Fmi2Res::Ok)
@@ -578,8 +710,8 @@ impl Instance {
                 }
                 Role::AngleStart => self.v.angle_start = x,
                 Role::SpeedStart => self.v.speed_start = x,
-                Role::Input(s) => self.v.inputs[s as usize] = x,
-                Role::BaseInput(k) => self.v.inputs[BASE_INPUT0 + k] = x,
+                Role::Input(s) => self.set_input(s as usize, x),
+                Role::BaseInput(k) => self.set_input(BASE_INPUT0 + k, x),
                 Role::Forward(f) => {
                     if let Some(p) = self.v.fwd.values.get_mut(f as usize) {
                         *p = x;
@@ -594,9 +726,159 @@ impl Instance {
         Ok(Fmi2Res::Ok)
     }
 
+    /// Sets stored input `k`; after a step, a changed value makes the outputs that depend on it
+    /// stale until they are read (direct feedthrough, module docs).
+    fn set_input(&mut self, k: usize, x: f64) {
+        if let Some(v) = self.v.inputs.get_mut(k) {
+            if v.to_bits() != x.to_bits() && self.v.state == State::StepComplete {
+                self.v.inputs_dirty = true;
+            }
+            *v = x;
+        }
+    }
+
+    /// Re-evaluates the outputs at the current communication point under the inputs set since
+    /// the step (direct feedthrough): motion-driven, at the motion the inputs command;
+    /// torque-driven, at the step's end state with the acceleration under the new `torque_in`
+    /// and base motion. The step means (of the step just completed) are kept. On error nothing
+    /// changes.
+    fn refresh_feedthrough(&mut self) -> Result<(), Fmi2Error> {
+        self.evaluate_pending()?;
+        let t = self.v.time;
+        let means = self.table.layout.step_mean_slots();
+        let kept: Vec<f64> = self.v.outputs.get(means.clone()).unwrap_or(&[]).to_vec();
+        let mut out = std::mem::take(&mut self.v.outputs);
+        let r = if self.v.drive_mode == 1 {
+            let (cfg, st) = (self.cfg, self.v.forward);
+            let inputs = self.drive_inputs(t);
+            match (self.sim.as_mut(), cfg, st) {
+                (Some(sim), Some(cfg), Some(mut st)) => sim
+                    .forward_advance(&cfg, &mut st, &inputs, t)
+                    .and_then(|_| {
+                        let p = st.current();
+                        sim.evaluate_moving(p.q, p.qd, p.qdd, &inputs.base, &mut out)?;
+                        if let Some(x) = out.get_mut(slot::TORQUE) {
+                            *x = inputs.torque + cfg.drive.torque(p.q, p.qd, st.friction_sign);
+                        }
+                        Ok(())
+                    }),
+                _ => Ok(()),
+            }
+        } else {
+            let [q, qd, qdd] = [0, 1, 2].map(|k| self.v.inputs[k]);
+            let base = self.base_motion();
+            match self.sim.as_mut() {
+                Some(sim) => sim.evaluate_moving(q, qd, qdd, &base, &mut out).map(|_| ()),
+                None => Ok(()),
+            }
+        };
+        if let Some(dst) = out.get_mut(means) {
+            dst.copy_from_slice(&kept);
+        }
+        self.v.outputs = out;
+        r.map_err(|e| {
+            Fmi2Error::error(format!(
+                "cannot evaluate the outputs at t = {t} under the inputs set since the step: {e}"
+            ))
+        })?;
+        self.v.inputs_dirty = false;
+        Ok(())
+    }
+
+    /// `fmi2SetRealInputDerivatives` (see [`stepping`]): the jerk and snap of the commanded
+    /// motion for the next `fmi2DoStep`, as derivatives of `accel_in` (orders 1, 2), `speed_in`
+    /// (2, 3) or `angle_in` (3, 4). The lower orders of `angle_in` and `speed_in` are the other
+    /// motion inputs themselves and are accepted and not used; a derivative of `torque_in` or of a
+    /// base input is not used either (those are held over a step, the base's angular velocity
+    /// carried by `base.alpha`): `fmi2Warning`. All or nothing.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<Fmi2Res, Fmi2Error> {
+        let mut set = Vec::new();
+        let mut ignored = Vec::new();
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let v = self.var(vr, VarType::Real, "Real")?;
+            if v.causality != Causality::Input {
+                return Err(Fmi2Error::error(format!(
+                    "{} is not an input: no derivative can be set",
+                    v.name
+                )));
+            }
+            if !x.is_finite() {
+                return Err(Fmi2Error::error(format!(
+                    "the derivative of order {order} of {} = {x} is not finite",
+                    v.name
+                )));
+            }
+            // The order of the derivative of q: accel_in is q̈, speed_in q̇, angle_in q.
+            let base = match v.role {
+                Role::Input(InputSlot::Angle) => Some(0),
+                Role::Input(InputSlot::Speed) => Some(1),
+                Role::Input(InputSlot::Accel) => Some(2),
+                _ => None,
+            };
+            match (base, order) {
+                (_, o) if o < 1 => {
+                    return Err(Fmi2Error::error(format!(
+                        "order {o} of {}: derivative orders start at 1",
+                        v.name
+                    )));
+                }
+                (Some(b), o) => match b + o {
+                    1 | 2 => {}
+                    3 => set.push((3, x)),
+                    4 => set.push((4, x)),
+                    _ => {
+                        return Err(Fmi2Error::error(format!(
+                            "the derivative of order {o} of {} is not used: the motion over a \
+                             step is at most a quartic (jerk and snap: orders 1 and 2 of \
+                             accel_in)",
+                            v.name
+                        )));
+                    }
+                },
+                (None, _) => ignored.push(v.name.clone()),
+            }
+        }
+        for (k, x) in set {
+            if k == 3 {
+                self.v.jerk_in = Some(x);
+            } else {
+                self.v.snap_in = Some(x);
+            }
+        }
+        if ignored.is_empty() {
+            Ok(Fmi2Res::Ok)
+        } else {
+            self.push_log(
+                Category::Warning,
+                format!(
+                    "fmi2SetRealInputDerivatives: the derivatives of {} are not used (held over a \
+                     step; the base's angular velocity is carried by base.alpha)",
+                    ignored.join(", ")
+                ),
+            );
+            Ok(Fmi2Res::Warning)
+        }
+    }
+
     /// `fmi2GetReal`.
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Fmi2Res, Fmi2Error> {
         self.outputs_for_init(vrs)?;
+        if self.v.inputs_dirty && self.v.state == State::StepComplete {
+            let means = self.table.layout.step_mean_slots();
+            let needs = vrs.iter().any(|&vr| {
+                self.table
+                    .get(vr)
+                    .is_some_and(|v| matches!(v.role, Role::Output(s) if !means.contains(&s)))
+            });
+            if needs {
+                self.refresh_feedthrough()?;
+            }
+        }
         if self.v.outputs_pending {
             let needs = vrs.iter().any(|&vr| {
                 self.table
@@ -811,6 +1093,27 @@ impl Instance {
         f(&mut b, s.latch_energy);
         b.extend_from_slice(&s.events.to_le_bytes());
         b.push(u8::from(s.outputs_pending));
+        put_opt(&mut b, s.prev_motion.as_ref().map(|x| &x[..]));
+        put_opt(&mut b, s.jerk_in.as_ref().map(std::slice::from_ref));
+        put_opt(&mut b, s.snap_in.as_ref().map(std::slice::from_ref));
+        put_opt(&mut b, s.snap.map(snap_values).as_ref().map(|x| &x[..]));
+        b.push(u8::from(s.mean_pending.is_some()));
+        if let Some(pm) = &s.mean_pending {
+            for &x in &pm.start {
+                put(&mut b, x);
+            }
+            put_opt(
+                &mut b,
+                pm.start_snap.map(snap_values).as_ref().map(|x| &x[..]),
+            );
+            put(&mut b, pm.h);
+            for v in [pm.base.omega, pm.base.alpha, pm.base.accel] {
+                for x in v.iter() {
+                    put(&mut b, *x);
+                }
+            }
+        }
+        b.push(u8::from(s.inputs_dirty));
         seal_state(&mut b);
         b
     }
@@ -873,6 +1176,34 @@ impl Instance {
         let latch_energy = r.f64().ok_or_else(t)?;
         let events = r.i32().ok_or_else(t)?;
         let outputs_pending = r.u8().ok_or_else(t)? != 0;
+        let prev_motion = get_opt::<4>(&mut r).ok_or_else(t)?;
+        let jerk_in = get_opt::<1>(&mut r).ok_or_else(t)?.map(|x| x[0]);
+        let snap_in = get_opt::<1>(&mut r).ok_or_else(t)?.map(|x| x[0]);
+        let snap = get_opt::<SNAP_LEN>(&mut r).ok_or_else(t)?.map(snap_of);
+        let mean_pending = match r.u8().ok_or_else(t)? {
+            0 => None,
+            1 => {
+                let start = [r.f64(), r.f64(), r.f64()];
+                let [Some(a), Some(b), Some(c)] = start else {
+                    return Err(t());
+                };
+                let start_snap = get_opt::<SNAP_LEN>(&mut r).ok_or_else(t)?.map(snap_of);
+                let h = r.f64().ok_or_else(t)?;
+                let base = BaseMotion {
+                    omega: get_vector3(&mut r).ok_or_else(t)?,
+                    alpha: get_vector3(&mut r).ok_or_else(t)?,
+                    accel: get_vector3(&mut r).ok_or_else(t)?,
+                };
+                Some(PendingMean {
+                    start: [a, b, c],
+                    start_snap,
+                    h,
+                    base,
+                })
+            }
+            _ => return Err(bad("bad pending step means")),
+        };
+        let inputs_dirty = r.u8().ok_or_else(t)? != 0;
         if !r.is_done() {
             return Err(bad("trailing bytes"));
         }
@@ -905,7 +1236,72 @@ impl Instance {
             latch_energy,
             events,
             outputs_pending,
+            prev_motion,
+            jerk_in,
+            snap_in,
+            snap,
+            mean_pending,
+            inputs_dirty,
         })
+    }
+}
+
+/// Values of a [`MassProperties`] in the serialized state.
+const SNAP_LEN: usize = 37;
+
+fn snap_values(m: MassProperties) -> [f64; SNAP_LEN] {
+    let mut x = [0.0; SNAP_LEN];
+    let parts = std::iter::once(m.mass)
+        .chain(m.com.iter().copied())
+        .chain(m.inertia.iter().copied())
+        .chain(m.com_rate.iter().copied())
+        .chain(m.inertia_rate.iter().copied())
+        .chain(m.momentum.iter().copied())
+        .chain(m.angular_momentum.iter().copied())
+        .chain(m.momentum_rate.iter().copied())
+        .chain(m.angular_momentum_rate.iter().copied());
+    for (d, v) in x.iter_mut().zip(parts) {
+        *d = v;
+    }
+    x
+}
+
+fn snap_of(x: [f64; SNAP_LEN]) -> MassProperties {
+    let v3 = |k: usize| Vector3::new(x[k], x[k + 1], x[k + 2]);
+    let m3 = |k: usize| Matrix3::from_column_slice(&x[k..k + 9]);
+    MassProperties {
+        mass: x[0],
+        com: v3(1),
+        inertia: m3(4),
+        com_rate: v3(13),
+        inertia_rate: m3(16),
+        momentum: v3(25),
+        angular_momentum: v3(28),
+        momentum_rate: v3(31),
+        angular_momentum_rate: v3(34),
+    }
+}
+
+/// An optional run of floats: a presence byte, then the values.
+fn put_opt(b: &mut Vec<u8>, x: Option<&[f64]>) {
+    b.push(u8::from(x.is_some()));
+    for &v in x.unwrap_or(&[]) {
+        put(b, v);
+    }
+}
+
+/// The inverse of [`put_opt`] for `N` values: `None` if truncated or malformed.
+fn get_opt<const N: usize>(r: &mut Reader) -> Option<Option<[f64; N]>> {
+    match r.u8()? {
+        0 => Some(None),
+        1 => {
+            let mut x = [0.0; N];
+            for v in &mut x {
+                *v = r.f64()?;
+            }
+            Some(Some(x))
+        }
+        _ => None,
     }
 }
 
@@ -969,13 +1365,18 @@ fn encode_forward(b: &mut Vec<u8>, s: &ForwardState) {
     }
     put(b, t);
     put(b, h_next);
-    let DriveInputs { torque, base } = inputs;
+    let DriveInputs {
+        torque,
+        base,
+        base_time,
+    } = inputs;
     let BaseMotion {
         omega,
         alpha,
         accel,
     } = base;
     put(b, torque);
+    put(b, base_time);
     for v in [omega, alpha, accel] {
         for x in v.iter() {
             put(b, *x);
@@ -1038,6 +1439,7 @@ fn decode_forward(r: &mut Reader) -> Option<ForwardState> {
     let t = r.f64()?;
     let h_next = r.f64()?;
     let torque = r.f64()?;
+    let base_time = r.f64()?;
     let base = BaseMotion {
         omega: get_vector3(r)?,
         alpha: get_vector3(r)?,
@@ -1054,7 +1456,11 @@ fn decode_forward(r: &mut Reader) -> Option<ForwardState> {
         pending,
         t,
         h_next,
-        inputs: DriveInputs { torque, base },
+        inputs: DriveInputs {
+            torque,
+            base,
+            base_time,
+        },
         latched,
         stuck,
         friction_sign,
@@ -1064,4 +1470,11 @@ fn decode_forward(r: &mut Reader) -> Option<ForwardState> {
 
 fn rep_singular(inst: &Instance) -> bool {
     inst.sim.as_ref().is_some_and(|s| s.mobility().singular)
+}
+
+/// Writes the step means into their output slots.
+fn write_step_mean(table: &VariableTable, out: &mut [f64], m: &base::StepMean) {
+    if let Some(dst) = out.get_mut(table.layout.step_mean_slots()) {
+        dst.copy_from_slice(&step_mean_values(m));
+    }
 }

@@ -7,7 +7,8 @@
 //! - [`mod@unit`]: what an instance is — the [`unit::Unit`] trait the exports dispatch to, and the
 //!   models a binary serves; [`common`]: what every unit shares (states, log, identity,
 //!   argument checks, the FMU-state envelope).
-//! - [`instance`]: the safe state machine of a mechanism; [`bus_instance`]: of the spacecraft
+//! - [`instance`]: the safe state machine of a mechanism ([`stepping`]: its motion-driven step
+//!   rule); [`bus_instance`]: of the spacecraft
 //!   bus; [`status`]: results and their `fmi2Status`.
 //! - [`description`]: `modelDescription.xml` rendered from a variable table of
 //!   [`crate::variables`] (pure).
@@ -31,6 +32,7 @@ pub mod ffi;
 pub mod guard;
 pub mod instance;
 pub mod status;
+pub mod stepping;
 pub mod unit;
 
 use crate::sim::MechanismKind;

@@ -105,6 +105,19 @@ pub trait Unit {
         orders: &[i32],
         out: &mut [f64],
     ) -> Result<Fmi2Res, Fmi2Error>;
+    /// `fmi2SetRealInputDerivatives` (all or nothing); by default not supported
+    /// (`canInterpolateInputs="false"`).
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<Fmi2Res, Fmi2Error> {
+        let _ = (vrs, orders, values);
+        Err(Fmi2Error::error(
+            "not supported (canInterpolateInputs=\"false\"): inputs are held over each step",
+        ))
+    }
     /// `fmi2DoStep(tc, h)`.
     fn do_step(&mut self, tc: f64, h: f64) -> Result<Fmi2Res, Fmi2Error>;
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
@@ -177,6 +190,14 @@ impl Unit for Instance {
         out: &mut [f64],
     ) -> Result<Fmi2Res, Fmi2Error> {
         Instance::get_output_derivatives(self, vrs, orders, out)
+    }
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<Fmi2Res, Fmi2Error> {
+        Instance::set_real_input_derivatives(self, vrs, orders, values)
     }
     fn do_step(&mut self, tc: f64, h: f64) -> Result<Fmi2Res, Fmi2Error> {
         Instance::do_step(self, tc, h)

@@ -64,7 +64,8 @@ fn motion_run(kind: MechanismKind, base: Option<&BaseMotion>, steps: usize) -> V
         if let Some(b) = base {
             set_base(&f, b);
         }
-        f.step_ok(t, h);
+        // Steps between the grid points k h (as `fmi2_support::reference` takes them).
+        f.step_ok(t, (k + 1) as f64 * h - t);
         rows.push(f.all_real_outputs());
     }
     rows
@@ -111,22 +112,10 @@ fn zero_base_motion_is_the_fixed_base_bit_for_bit() {
         let table = VariableTable::new(mech.clone());
         let plain = motion_run(kind, None, 30);
         assert_eq!(bits(&plain), bits(&motion_run(kind, Some(&zero), 30)));
-        // The motion-driven rows are the fixed-base engine's outputs at the commanded motion.
-        let mut sim =
-            Simulation::new(&mech, &mech.default_values(), (mech.scenario)(0.0).0).unwrap();
-        let h = 0.01;
-        let reference: Vec<Vec<f64>> = (0..=30)
-            .map(|k| {
-                let mut out = vec![0.0; sim.layout().len()];
-                let (q, qd, qdd) = (mech.scenario)((k.max(1) - 1) as f64 * h);
-                let (q, qd) = match k {
-                    0 => (q, qd),
-                    _ => (q + qd * h + 0.5 * qdd * h * h, qd + qdd * h),
-                };
-                sim.evaluate(q, qd, qdd, &mut out).unwrap();
-                out
-            })
-            .collect();
+        // The motion-driven rows are the fixed-base engine's outputs at the commanded motion
+        // (the FMU's stepping scheme, `fmi2_support::reference`).
+        let grid: Vec<f64> = (0..=30).map(|k| k as f64 * 0.01).collect();
+        let reference = reference(&mech, &mech.default_values(), &grid);
         // `Fmu::all_real_outputs` order: every Real output; those with a layout slot compare.
         let slots: Vec<Option<usize>> = table
             .vars
@@ -255,6 +244,8 @@ fn base_rotation_reaches_the_inverse_dynamics() {
         let model = mech.build(&mech.default_values()).unwrap();
         let mut data = Data::new(&model);
         kinematics::update(&model, &mut data, q1).unwrap();
+        // The base's angular velocity is carried over the step by its acceleration.
+        let base = base.carried(h);
         let torque = base::inverse_dynamics_moving(&model, &data, qd1, qdd, &base);
         let w = base::base_wrench(&model, &data, qd1, qdd, &base);
         let fixed = base::inverse_dynamics_moving(&model, &data, qd1, qdd, &BaseMotion::default());
@@ -559,6 +550,194 @@ fn interface_wrench_is_gravity_minus_the_rate_of_momentum() {
                 "{kind:?} t = {t}: {} vs {torque}",
                 now[3]
             );
+        }
+    }
+}
+
+/// The step means of the step just completed.
+struct MeanStep {
+    mean: [Vector3<f64>; 4],
+    p: [Vector3<f64>; 2],
+    h: [Vector3<f64>; 2],
+}
+
+fn means(f: &Fmu) -> [Vector3<f64>; 4] {
+    [
+        "base.meanForce",
+        "base.meanTorque",
+        "base.meanBiasForce",
+        "base.meanBiasTorque",
+    ]
+    .map(|n| vec3(f, n))
+}
+
+/// One step of `h` from `t` on `f`, with the momenta read at the end of the previous step
+/// (`prev`, before any input was set at `t`): the step means and the momenta at both ends.
+fn mean_step(f: &Fmu, t: f64, h: f64, prev: (Vector3<f64>, Vector3<f64>)) -> MeanStep {
+    f.step_ok(t, h);
+    MeanStep {
+        mean: means(f),
+        p: [prev.0, vec3(f, "momentum")],
+        h: [prev.1, vec3(f, "angularMomentum")],
+    }
+}
+
+fn momenta(f: &Fmu) -> (Vector3<f64>, Vector3<f64>) {
+    (vec3(f, "momentum"), vec3(f, "angularMomentum"))
+}
+
+/// Issue 12: on a fixed base the step means are the momentum balance exactly,
+/// `base.meanForce = m g − Δp/h` and (without gravity) `base.meanTorque = −Δh/h`, in both drive
+/// modes; the latch's impulse is in the mean of the step that holds it; at t = 0 the means are
+/// the instantaneous wrenches.
+#[test]
+fn issue_12_step_means_are_the_momentum_delivered_impulses_included() {
+    // Differences of momenta of size ~10 over a step: rounding of a few ε of the momentum / h.
+    let tol = |scale: f64, h: f64| 1e-13 * (1.0 + scale) / h;
+    // At t = 0: the instantaneous values.
+    for kind in [SLE, HOOP] {
+        let f = Fmu::with_mode(kind, 0, &[], &[], None);
+        let inst = [
+            "base.force",
+            "base.torque",
+            "base.biasForce",
+            "base.biasTorque",
+        ];
+        for (m, n) in means(&f).iter().zip(inst) {
+            assert_eq!(*m, vec3(&f, n), "{kind:?} {n}");
+        }
+        assert_eq!(vec3(&f, "meanCom"), vec3(&f, "com"));
+    }
+    // The SLE in gravity, motion-driven (default scenario): the force balance.
+    let f = Fmu::with_mode(SLE, 0, &[], &[], None);
+    let mech = SLE.mechanism();
+    let (m, g) = (f.get("mass"), Vector3::new(0.0, 0.0, -9.8));
+    let h = 0.01;
+    for k in 0..50 {
+        let t = k as f64 * h;
+        let (q, qd, qdd) = (mech.scenario)(t);
+        let prev = momenta(&f);
+        for (n, x) in [("angle_in", q), ("speed_in", qd), ("accel_in", qdd)] {
+            assert_eq!(f.set(n, x), fmi2OK);
+        }
+        let s = mean_step(&f, t, h, prev);
+        let want = g * m - (s.p[1] - s.p[0]) / h;
+        assert!(
+            (s.mean[0] - want).norm() <= tol(s.p[1].norm(), h),
+            "t = {t}: {} vs {want}",
+            s.mean[0]
+        );
+        // The bias equals the full wrench on a fixed base.
+        assert_eq!(s.mean[0], s.mean[2]);
+    }
+    // The hoop in orbit, torque-driven by the spring to its latch: the torque balance,
+    // `−Δh/h`, through the latch (its impulse stops the relative motion within one step).
+    let f = Fmu::torque(
+        HOOP,
+        &[],
+        &[
+            ("angle_start", 10f64.to_radians()),
+            ("spring_stiffness", 0.05),
+            ("spring_preload", 0.4),
+            ("spring_reference", 10f64.to_radians()),
+            ("damping", 2.0),
+        ],
+        None,
+    );
+    let h = 0.05;
+    let mut latch_mean = None;
+    for k in 0..1400 {
+        let t = k as f64 * h;
+        let was = f.deployed();
+        let s = mean_step(&f, t, h, momenta(&f));
+        let want = -(s.h[1] - s.h[0]) / h;
+        let scale = s.h[0].norm().max(s.h[1].norm());
+        assert!(
+            (s.mean[1] - want).norm() <= tol(scale, h),
+            "t = {t}: {} vs {want}",
+            s.mean[1]
+        );
+        assert!((s.mean[0] + (s.p[1] - s.p[0]) / h).norm() <= tol(s.p[0].norm(), h));
+        if !was && f.deployed() {
+            latch_mean = Some((s.mean[3], s.h[0]));
+            break;
+        }
+    }
+    let (mean, h0) = latch_mean.expect("latched within 70 s");
+    // Latched: at rest, h = 0 after the step; the mean carries the whole relative angular
+    // momentum (the latch's share of it dwarfs the wrench sampled before).
+    assert!(vec3(&f, "angularMomentum").norm() == 0.0);
+    assert!(
+        (mean * h - h0).norm() <= 1e-12 * (1.0 + h0.norm()),
+        "{mean} vs {h0}"
+    );
+    // What the sampled bias wrench hands over instead: the latched hoop's, nothing.
+    let sampled = vec3(&f, "base.biasTorque");
+    assert!(
+        h0.norm() > 0.05 && sampled.norm() * h <= 1e-9 * h0.norm(),
+        "{h0}, {sampled}"
+    );
+}
+
+/// Issue 12: on a rotating, accelerating base in gravity the step means equal a fine quadrature
+/// (composite Simpson) of the engine's instantaneous wrenches along the step's motion (the
+/// commanded polynomial, the base's angular velocity carried by its acceleration), to the
+/// Hermite rule's fourth order.
+#[test]
+fn issue_12_step_means_match_a_fine_quadrature_on_a_moving_base() {
+    let base = BaseMotion {
+        omega: Vector3::new(0.05, -0.02, 0.1),
+        alpha: Vector3::new(-0.01, 0.03, 0.02),
+        accel: Vector3::new(0.2, 0.1, -0.3),
+    };
+    for (kind, q0, h) in [(SLE, 0.7, 0.01), (HOOP, 1.2, 0.05)] {
+        let mech = kind.mechanism();
+        let (q, qd, qdd) = (q0, 0.3, -0.2);
+        // From the initial state at the inputs: no jump at the step's start.
+        let fi = Fmu::with_mode(
+            kind,
+            0,
+            &[],
+            &[("angle_in", q), ("speed_in", qd), ("accel_in", qdd)],
+            None,
+        );
+        set_base(&fi, &base);
+        fi.step_ok(0.0, h);
+        let got = means(&fi);
+        let model = mech.build(&mech.default_values()).unwrap();
+        let mut data = Data::new(&model);
+        let n = 200;
+        let mut sum = [Vector3::zeros(); 4];
+        for i in 0..=n {
+            let tau = h * i as f64 / n as f64;
+            let w = if i == 0 || i == n {
+                1.0
+            } else if i % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            let (qt, qdt, qddt) = (q + qd * tau + 0.5 * qdd * tau * tau, qd + qdd * tau, qdd);
+            kinematics::update(&model, &mut data, qt).unwrap();
+            let b = base.carried(tau);
+            let full = base::base_wrench(&model, &data, qdt, qddt, &b);
+            let spin = BaseMotion {
+                omega: b.omega,
+                ..BaseMotion::default()
+            };
+            let bias = base::base_wrench(&model, &data, qdt, qddt, &spin);
+            for (s, v) in
+                sum.iter_mut()
+                    .zip([full.force(), full.moment(), bias.force(), bias.moment()])
+            {
+                *s += v * w;
+            }
+        }
+        let want = sum.map(|s| s / (3.0 * n as f64));
+        for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+            // The Hermite rule's h⁵ term and the general solve vs the fast path (hoop).
+            let tol = 1e-8 * (1.0 + w.norm());
+            assert!((g - w).norm() <= tol, "{kind:?} mean {k}: {g} vs {w}");
         }
     }
 }

@@ -277,29 +277,32 @@ fn abi_run_of_the_default_experiment_matches_the_engine() {
 }
 
 #[test]
-fn issue_4_output_angle_tracks_the_command_to_third_order() {
-    // β(t) = 1.1 − cos t, so |β'''| = |sin t| ≤ 1 and the Taylor remainder of the step is
-    // at most h³/6; the rate's is h²/2.
+fn issue_12_output_motion_tracks_the_command_to_fourth_order() {
+    // β(t) = 1.1 − cos t, so every derivative is bounded by 1. With the jerk estimated from the
+    // previous step's inputs (exact for quartics, `fmi2::stepping`) the step's angle errs by
+    // about h⁴/24 |β⁽⁴⁾|, its rate by h³/6, its acceleration by h² (the first step, with no
+    // estimate, by the same: the jerk is 0 at t = 0).
     let mech = MechanismKind::TripleSle.mechanism();
     let grid = grid(&mech);
     let rows = reference(&mech, &mech.default_values(), &grid);
     let h = mech.step_size;
-    let mut worst: f64 = 0.0;
+    let mut worst = [0.0f64; 3];
     for (t, row) in grid.iter().zip(&rows) {
-        let (q, qd, _) = (mech.scenario)(*t);
-        let e = (row[0] - q).abs();
-        worst = worst.max(e);
-        assert!(
-            e <= h * h * h / 6.0 * (1.0 + 1e-6) + 1e-15,
-            "t = {t}: angle error {e}"
-        );
-        assert!(
-            (row[1] - qd).abs() <= h * h / 2.0 * (1.0 + 1e-6) + 1e-15,
-            "t = {t}: speed"
-        );
+        let (q, qd, qdd) = (mech.scenario)(*t);
+        for (w, e) in worst
+            .iter_mut()
+            .zip([row[0] - q, row[1] - qd, row[2] - qdd])
+        {
+            *w = w.max(e.abs());
+        }
     }
-    // And the bound is not vacuous: the error is of the order h³ (a plain hold would be O(h)).
-    assert!(worst > h * h * h / 60.0, "worst {worst}");
+    println!("worst errors of angle, speed, accel: {worst:?}");
+    let bounds = [h.powi(4) / 24.0, h.powi(3) / 6.0, h * h];
+    for (w, b) in worst.iter().zip(bounds) {
+        assert!(*w <= b * (1.0 + 1e-6) + 1e-15, "{worst:?} vs {bounds:?}");
+    }
+    // And the bound is not vacuous: a plain Taylor step without the jerk errs by h³/6.
+    assert!(worst[0] > h.powi(4) / 240.0, "worst {worst:?}");
 }
 
 #[test]

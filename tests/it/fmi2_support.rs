@@ -3,10 +3,12 @@
 
 #![allow(dead_code)]
 
+use screwfmu::dynamics::base::{self, BaseMotion};
 use screwfmu::fmi2::description;
 use screwfmu::fmi2::exports::*;
 use screwfmu::fmi2::ffi::*;
-use screwfmu::sim::{Mechanism, MechanismKind, Simulation};
+use screwfmu::fmi2::stepping;
+use screwfmu::sim::{Mechanism, MechanismKind, Simulation, step_mean_values};
 use screwfmu::variables::{Causality, VarType, VariableTable};
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::sync::Mutex;
@@ -254,20 +256,29 @@ pub fn grid(mech: &Mechanism) -> Vec<f64> {
 }
 
 /// The Rust reference of a run (no FMI): the engine evaluated at the motion the FMU's stepping
-/// scheme produces, `q = q_in + q̇_in h + ½ q̈_in h²`, `q̇ = q̇_in + q̈_in h`, `q̈ = q̈_in`, with
-/// inputs sampled at each step's start. One row per output point, one column per output slot.
+/// scheme produces (`fmi2::stepping`: the inputs sampled at each step's start carried to its end
+/// with the jerk estimated from the previous step's inputs), with the step means from the
+/// mass properties at both ends. One row per output point, one column per output slot.
 pub fn reference(mech: &Mechanism, values: &[f64], grid: &[f64]) -> Vec<Vec<f64>> {
     let (q0, qd0, qdd0) = (mech.scenario)(grid[0]);
     let mut sim = Simulation::new(mech, values, q0).unwrap();
-    let mut out = vec![0.0; sim.layout().len()];
+    let layout = sim.layout();
+    let mut out = vec![0.0; layout.len()];
     let mut rows = Vec::new();
-    sim.evaluate(q0, qd0, qdd0, &mut out).unwrap();
+    let zero = BaseMotion::default();
+    let mut snap = sim.evaluate_moving(q0, qd0, qdd0, &zero, &mut out).unwrap();
     rows.push(out.clone());
+    let mut prev = None;
     for w in grid.windows(2) {
         let h = w[1] - w[0];
         let (a, b, d) = (mech.scenario)(w[0]);
-        sim.evaluate(a + b * h + 0.5 * d * h * h, b + d * h, d, &mut out)
-            .unwrap();
+        let jerk = stepping::estimate_jerk(prev, w[0], b, d).unwrap_or(0.0);
+        let (q, qd, qdd) = stepping::carry(a, b, d, jerk, 0.0, h);
+        let end = sim.evaluate_moving(q, qd, qdd, &zero, &mut out).unwrap();
+        let mean = base::step_mean(&snap, &end, h, &zero, &sim.model().gravity);
+        out[layout.step_mean_slots()].copy_from_slice(&step_mean_values(&mean));
+        snap = end;
+        prev = Some([w[0], a, b, d]);
         rows.push(out.clone());
     }
     rows
