@@ -1,14 +1,18 @@
 """Attitude coupling: the double-hoop truss (DoubleHoopTruss.fmu) deploying on a free-floating
 spacecraft bus (SpacecraftBus.fmu), co-simulated by an explicit fmpy master loop (SPEC §4 ports).
 
-Two wirings (all in the base frame B, which is the bus body frame at its attachment point):
+Three wirings (all in the base frame B, which is the bus body frame at its attachment point):
 
-- "effector" (TEAM.md; the default): the bus integrates the hoop's rigid inertia with its own
-  and takes the rest of the hoop's wrench, the bias wrench at zero base acceleration:
+- "mean" (issue 12; the default): the bus integrates the hoop's rigid inertia with its own and
+  takes the rest of the hoop's wrench, both as the hoop's means over the step just completed
+  (the momentum the hoop delivered over it, end-stop impulses included):
 
-    hoop base.biasForce[1..3], base.biasTorque[1..3] -> bus force[1..3], torque[1..3]
-    hoop mass, com[1..3], inertia[1..6]              -> bus load.mass, load.com[1..3], load.inertia[1..6]
-    bus omega[1..3], alpha[1..3], accel[1..3]        -> hoop base.omega[1..3], base.alpha[1..3], base.accel[1..3]
+    hoop base.meanBiasForce[1..3], base.meanBiasTorque[1..3] -> bus force[1..3], torque[1..3]
+    hoop mass, meanCom[1..3], meanInertia[1..6]              -> bus load.mass, load.com[1..3], load.inertia[1..6]
+    bus omega[1..3], alpha[1..3], accel[1..3]                -> hoop base.omega[1..3], base.alpha[1..3], base.accel[1..3]
+
+- "effector" (issue 6): the same with the bias wrench and the mass properties sampled at the
+  communication point (base.biasForce, base.biasTorque; mass, com, inertia);
 
 - "wrench" (SPEC §4's plain wiring): the whole wrench, the bus alone:
 
@@ -23,12 +27,15 @@ Drive of the hoop (`--drive`):
   rest to rest; the master sets angle_in, speed_in, accel_in at the start of every step.
 
 The master steps both FMUs with FMU2Slave at a fixed communication step (`--step`, 10 ms), by
-one of five schemes (`--scheme`):
-- `effector-gauss-seidel` (default): effector wiring, the hoop steps first from the bus's
-  outputs at t, the bus then with the hoop's outputs at t + h held (fmucontainer's sequential
-  mode);
-- `effector-jacobi`: effector wiring, both FMUs step from the other's outputs at t (what fmpy's
-  SSP runner and fmucontainer's default mode do);
+one of seven schemes (`--scheme`):
+- `mean-gauss-seidel` (default): mean wiring, the hoop steps first from the bus's outputs at t,
+  the bus then with the hoop's means over [t, t + h] (fmucontainer's sequential mode): the total
+  momentum is conserved to second order in h, the latch's impulse reaches the bus in its step
+  (docs/coupling.md);
+- `mean-jacobi`: mean wiring, both FMUs step from the other's outputs at t (fmpy's SSP runner,
+  fmucontainer's default): the bus gets the means one step late (first order);
+- `effector-gauss-seidel`, `effector-jacobi`: the effector wiring of issue 6 (first order; the
+  latch's impulse never reaches the bus);
 - `interface-jacobian`: wrench wiring; at each communication point the master solves the linear
   part of the coupling through the base accelerations (the hoop's rigid inertia riding on the
   bus: an algebraic loop) for consistent inputs, then steps both FMUs from t (InterfaceJacobian);
@@ -36,12 +43,8 @@ one of five schemes (`--scheme`):
   default bus once the hoop is past theta ~ 70° (its inertia about the rim node OB_0 then
   exceeds the bus's: the loop's gain is above 1), and on a light bus at once; they are here to
   show that.
-With the effector wiring the rigid part of that loop is inside the bus's equations (solved at
-every RK4 stage), so what the master passes with a step's delay is only the bias wrench, which
-does not depend on the base's accelerations for the motion-driven hoop and only through the
-drive's free coordinate for the torque-driven one: plain Jacobi and Gauss-Seidel are stable.
 
-Total angular momentum about the inertial origin, in I (TEAM.md; derived in `total_momentum`):
+Total angular momentum about the inertial origin, in I (derived in `total_momentum`):
 R = the bus attitude (B -> I), r_O, v_O = attach.position/velocity, omega in B, and the hoop's
 m, c, I_O, p, h (mass, com, inertia, momentum, angularMomentum, all in B, about B's origin):
 
@@ -49,14 +52,9 @@ m, c, I_O, p, h (mass, com, inertia, momentum, angularMomentum, all in B, about 
     H_mech = R (h + I_O omega + m c x (R^T v_O)) + r_O x P_mech
     H_total = bus.angularMomentum + H_mech,   P_total = bus.momentum + P_mech
 
-Both stay 0 for the free-floating system up to the co-simulation's O(h) error (halving with h:
-tests/python/test_coupling.py prints the table). The spring deployment's last half second, where
-the hoop's chord rates grow like 1/sqrt(phi − theta) and the wrench changes within a step, adds an
-O(h) error that is far larger (0.74 N·m·s at 10 ms, 0.36 at 5 ms, default scheme), and the
-latch's impulse is not in the bias wrench the bus receives: H_total jumps by the momentum of the
-hoop's relative motion (0.22 N·m·s at 10 ms, 0.14 as h -> 0: tests/python/latch_coupling.py), so
-after the latch H_total is not 0 and the bus keeps a small rate. The summary prints |H_total|
-before, at and after the latch.
+Both stay 0 for the free-floating system up to the co-simulation's error (tables:
+scripts/latch_coupling.py, tests/python/test_coupling.py). The summary prints |H_total| before
+and after the latch.
 
 Writes into `--out` (default out/coupling/): attitude_coupling_<drive>.csv, .png (bus attitude,
 rate, interface torque, momentum), and the spring system (effector wiring) as
@@ -528,7 +526,8 @@ def summary(res, drive):
             early = t < t[k] - 1.0
             lines.append(
                 f"{drive}: latched at t = {t[k]:.2f} s; max |H_total| {hn[early].max():.3e} N*m*s until 1 s before, "
-                f"{hn[k - 1]:.3e} just before the latch (the final approach), {hn[-1]:.3e} after it"
+                f"{hn[k - 1]:.3e} just before the latch (the final approach); momentum after the latch: "
+                f"|H_total| {hn[-1]:.3e} N*m*s, bus rate |omega| {np.linalg.norm(col(res, 'bus', 'omega', 3)[-1]):.3e} rad/s"
             )
         else:
             lines.append(f"{drive}: max |H_total| {hn.max():.3e} N*m*s (not latched)")

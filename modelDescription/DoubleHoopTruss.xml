@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleHoopTruss" guid="{9cb8793f-188b-933e-9b44-6583a3d8a467}" description="Overconstrained scissors double-hoop truss deployable antenna mechanism, motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleHoopTruss" guid="{f5987d3b-ca40-3aa5-0860-d035f0feedf2}" description="Overconstrained scissors double-hoop truss deployable antenna mechanism, motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleHoopTruss" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -12695,7 +12695,7 @@
   <ModelStructure>
     <Outputs>
       <Unknown index="34" dependencies="21"/>
-      <Unknown index="35" dependencies="21 22"/>
+      <Unknown index="35" dependencies="22"/>
       <Unknown index="36" dependencies="23 24 25 26 27 28 29 30 31 32 33"/>
       <Unknown index="37" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33"/>
       <Unknown index="38" dependencies="21 22"/>

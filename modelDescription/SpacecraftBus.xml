@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpacecraftBus" guid="{a1cdc1d7-03f0-fb1b-c8c4-0022ba111a84}" description="Rigid spacecraft bus with quaternion attitude (RK4, substeps of at most 1 ms, inputs held over each step) to couple with a deployable mechanism: force and torque in at the attachment point, the attachment frame&apos;s angular velocity, angular acceleration and acceleration out (SPEC section 4)" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpacecraftBus" guid="{23bbb16c-3eba-4c17-6f6b-3d6fb176eefa}" description="Rigid spacecraft bus with quaternion attitude (RK4, substeps of at most 1 ms, inputs held over each step) to couple with a deployable mechanism: force and torque in at the attachment point, the attachment frame&apos;s angular velocity, angular acceleration and acceleration out (SPEC section 4)" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SpacecraftBus" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -102,52 +102,52 @@
     <ScalarVariable name="quaternion_start[4]" valueReference="16" description="Initial attitude (w, x, y, z): rotation from B to I; normalized at initialization (must be finite and non-zero); component 4" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="force[1]" valueReference="17" description="Force applied to the bus at the attachment point, in B; held over each step. Connect the mechanism&apos;s base.force (with load.* = 0), or its base.biasForce when load.* carry its mass properties; component 1" causality="input" variability="continuous">
+    <ScalarVariable name="force[1]" valueReference="17" description="Force applied to the bus at the attachment point, in B; held over each step, as the step&apos;s mean. Connect the mechanism&apos;s base.meanBiasForce when load.* carry its mean mass properties (momentum-exact), or its base.biasForce (sampled), or base.force with load.* = 0; component 1" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="force[2]" valueReference="18" description="Force applied to the bus at the attachment point, in B; held over each step. Connect the mechanism&apos;s base.force (with load.* = 0), or its base.biasForce when load.* carry its mass properties; component 2" causality="input" variability="continuous">
+    <ScalarVariable name="force[2]" valueReference="18" description="Force applied to the bus at the attachment point, in B; held over each step, as the step&apos;s mean. Connect the mechanism&apos;s base.meanBiasForce when load.* carry its mean mass properties (momentum-exact), or its base.biasForce (sampled), or base.force with load.* = 0; component 2" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="force[3]" valueReference="19" description="Force applied to the bus at the attachment point, in B; held over each step. Connect the mechanism&apos;s base.force (with load.* = 0), or its base.biasForce when load.* carry its mass properties; component 3" causality="input" variability="continuous">
+    <ScalarVariable name="force[3]" valueReference="19" description="Force applied to the bus at the attachment point, in B; held over each step, as the step&apos;s mean. Connect the mechanism&apos;s base.meanBiasForce when load.* carry its mean mass properties (momentum-exact), or its base.biasForce (sampled), or base.force with load.* = 0; component 3" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="torque[1]" valueReference="20" description="Torque about the attachment point applied to the bus, in B; held over each step. Connect the mechanism&apos;s base.torque (with load.* = 0), or its base.biasTorque when load.* carry its mass properties; component 1" causality="input" variability="continuous">
+    <ScalarVariable name="torque[1]" valueReference="20" description="Torque about the attachment point applied to the bus, in B; held over each step, as the step&apos;s mean. Connect the mechanism&apos;s base.meanBiasTorque when load.* carry its mean mass properties (momentum-exact), or its base.biasTorque (sampled), or base.torque with load.* = 0; component 1" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="torque[2]" valueReference="21" description="Torque about the attachment point applied to the bus, in B; held over each step. Connect the mechanism&apos;s base.torque (with load.* = 0), or its base.biasTorque when load.* carry its mass properties; component 2" causality="input" variability="continuous">
+    <ScalarVariable name="torque[2]" valueReference="21" description="Torque about the attachment point applied to the bus, in B; held over each step, as the step&apos;s mean. Connect the mechanism&apos;s base.meanBiasTorque when load.* carry its mean mass properties (momentum-exact), or its base.biasTorque (sampled), or base.torque with load.* = 0; component 2" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="torque[3]" valueReference="22" description="Torque about the attachment point applied to the bus, in B; held over each step. Connect the mechanism&apos;s base.torque (with load.* = 0), or its base.biasTorque when load.* carry its mass properties; component 3" causality="input" variability="continuous">
+    <ScalarVariable name="torque[3]" valueReference="22" description="Torque about the attachment point applied to the bus, in B; held over each step, as the step&apos;s mean. Connect the mechanism&apos;s base.meanBiasTorque when load.* carry its mean mass properties (momentum-exact), or its base.biasTorque (sampled), or base.torque with load.* = 0; component 3" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="load.mass" valueReference="23" description="Mass of a rigid load the bus integrates with itself (connect the mechanism&apos;s mass; then force/torque must be its bias wrench); held over each step; 0 with load.com and load.inertia 0: no load" causality="input" variability="continuous">
       <Real unit="kg" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="load.com[1]" valueReference="24" description="Centre of mass of the rigid load relative to the attachment point, in B (connect the mechanism&apos;s com); held over each step; component 1" causality="input" variability="continuous">
+    <ScalarVariable name="load.com[1]" valueReference="24" description="Centre of mass of the rigid load relative to the attachment point, in B (connect the mechanism&apos;s meanCom, or com); held over each step; component 1" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="load.com[2]" valueReference="25" description="Centre of mass of the rigid load relative to the attachment point, in B (connect the mechanism&apos;s com); held over each step; component 2" causality="input" variability="continuous">
+    <ScalarVariable name="load.com[2]" valueReference="25" description="Centre of mass of the rigid load relative to the attachment point, in B (connect the mechanism&apos;s meanCom, or com); held over each step; component 2" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="load.com[3]" valueReference="26" description="Centre of mass of the rigid load relative to the attachment point, in B (connect the mechanism&apos;s com); held over each step; component 3" causality="input" variability="continuous">
+    <ScalarVariable name="load.com[3]" valueReference="26" description="Centre of mass of the rigid load relative to the attachment point, in B (connect the mechanism&apos;s meanCom, or com); held over each step; component 3" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="load.inertia[1]" valueReference="27" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s inertia output, which it connects to); held over each step; bus + load must be positive definite; component 1" causality="input" variability="continuous">
+    <ScalarVariable name="load.inertia[1]" valueReference="27" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s meanInertia or inertia outputs, which connect to it); held over each step; bus + load must be positive definite; component 1" causality="input" variability="continuous">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="load.inertia[2]" valueReference="28" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s inertia output, which it connects to); held over each step; bus + load must be positive definite; component 2" causality="input" variability="continuous">
+    <ScalarVariable name="load.inertia[2]" valueReference="28" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s meanInertia or inertia outputs, which connect to it); held over each step; bus + load must be positive definite; component 2" causality="input" variability="continuous">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="load.inertia[3]" valueReference="29" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s inertia output, which it connects to); held over each step; bus + load must be positive definite; component 3" causality="input" variability="continuous">
+    <ScalarVariable name="load.inertia[3]" valueReference="29" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s meanInertia or inertia outputs, which connect to it); held over each step; bus + load must be positive definite; component 3" causality="input" variability="continuous">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="load.inertia[4]" valueReference="30" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s inertia output, which it connects to); held over each step; bus + load must be positive definite; component 4" causality="input" variability="continuous">
+    <ScalarVariable name="load.inertia[4]" valueReference="30" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s meanInertia or inertia outputs, which connect to it); held over each step; bus + load must be positive definite; component 4" causality="input" variability="continuous">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="load.inertia[5]" valueReference="31" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s inertia output, which it connects to); held over each step; bus + load must be positive definite; component 5" causality="input" variability="continuous">
+    <ScalarVariable name="load.inertia[5]" valueReference="31" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s meanInertia or inertia outputs, which connect to it); held over each step; bus + load must be positive definite; component 5" causality="input" variability="continuous">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="load.inertia[6]" valueReference="32" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s inertia output, which it connects to); held over each step; bus + load must be positive definite; component 6" causality="input" variability="continuous">
+    <ScalarVariable name="load.inertia[6]" valueReference="32" description="Inertia tensor of the rigid load about the attachment point, in B: elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the mechanism&apos;s meanInertia or inertia outputs, which connect to it); held over each step; bus + load must be positive definite; component 6" causality="input" variability="continuous">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[1]" valueReference="33" description="Angular velocity of B relative to I, in B (connect to the mechanism&apos;s base.omega); component 1" causality="output" variability="continuous" initial="calculated">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TripleSLE" guid="{687a8f28-5806-0f8e-21e0-b1f084f84e27}" description="Triple scissor-like-element deployable unit (Sun et al. 2014), motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TripleSLE" guid="{e7bb50d7-eda1-154c-d895-76de71230fbb}" description="Triple scissor-like-element deployable unit (Sun et al. 2014), motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TripleSLE" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -1067,7 +1067,7 @@
   <ModelStructure>
     <Outputs>
       <Unknown index="35" dependencies="22"/>
-      <Unknown index="36" dependencies="22 23"/>
+      <Unknown index="36" dependencies="23"/>
       <Unknown index="37" dependencies="24 25 26 27 28 29 30 31 32 33 34"/>
       <Unknown index="38" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34"/>
       <Unknown index="39" dependencies="22 23"/>

@@ -928,7 +928,8 @@ impl VariableTable {
             .map(|k| {
                 let mut deps = match self.vars[k].role {
                     Role::Output(slot::ANGLE) | Role::Output(slot::POTENTIAL) => level(0),
-                    Role::Output(slot::SPEED) | Role::Output(slot::KINETIC) => level(1),
+                    Role::Output(slot::SPEED) => input(Speed).into_iter().collect(),
+                    Role::Output(slot::KINETIC) => level(1),
                     Role::Output(slot::ACCEL) => {
                         let mut d: Vec<usize> = input(Accel).into_iter().collect();
                         d.extend(input(Torque));

@@ -3,16 +3,24 @@
 //! records to the importer's logger.
 //!
 //! # Semantics
-//! - **Outputs change only in `fmi2DoStep`** (and are computed from the inputs in
-//!   Initialization Mode): setting an input never changes an output at the same communication
-//!   point, so `<Outputs>` declare no dependencies.
+//! - **Outputs at a communication point are direct feedthrough of the inputs set there**: after
+//!   `fmi2DoStep` the outputs are those at the step's end; an input set then (the next step's)
+//!   is reflected by the outputs read next (motion-driven: the motion the inputs command;
+//!   torque-driven: the acceleration level under the new `torque_in` and base inputs), as
+//!   `<Outputs>` declares (`VariableTable::output_dependencies`). The step means describe the
+//!   step just completed and never change with an input.
 //! - **Motion-driven stepping (driveMode = 0).** Importers set the inputs at the start of a step
 //!   (`tc`) and read the outputs at its end (`tc + h`). `fmi2DoStep` carries the commanded motion
-//!   to `tc + h` with the inputs' own rate and acceleration:
-//!   `q = angle_in + speed_in·h + ½·accel_in·h²`, `q̇ = speed_in + accel_in·h`, `q̈ = accel_in`,
-//!   and evaluates every output there (one closed-form evaluation: the work of a step does not
+//!   to `tc + h` as the Taylor polynomial of the inputs with a jerk (`fmi2::stepping`: given by
+//!   `fmi2SetRealInputDerivatives`, else estimated from the previous step's inputs) and
+//!   evaluates every output there (one closed-form evaluation: the work of a step does not
 //!   depend on `h`). For a smooth commanded motion the output angle at `t` then matches the
-//!   commanded angle at `t` to `O(h³)` (`h³/6·|q⃛|`), its rate to `O(h²)`.
+//!   commanded angle to `O(h⁴)`, its acceleration (and so the torque) to `O(h²)`; with the jerk
+//!   given, exactly for inputs of degree ≤ 3.
+//! - **Step means (issue 12).** `base.meanForce` … `meanInertia` are the means over the step
+//!   just completed, from the mass properties and momenta at its two ends
+//!   (`dynamics::base::step_mean`: end-stop impulses included); the base's angular velocity is
+//!   carried over the step by `base.alpha`.
 //! - **A rejected call has no effect**: bad arguments (non-finite or non-positive `h`, a
 //!   `currentCommunicationPoint` that is not the FMU's time, non-finite values, an inadmissible
 //!   drive angle, a variable that cannot be set now) return `fmi2Error` with a log line and leave
@@ -30,10 +38,11 @@
 //!   model's torque: damping, Coulomb friction while moving, spring; not the stops' reactions,
 //!   nor the friction that holds a stuck drive); energies and body outputs at the new state.
 //!   `deployed`, `latchImpulse`, `latchEnergy` and `events` report the end-stop events.
-//! - **Base motion (SPEC §4).** The `base.*` inputs are held over a step like the others: in
-//!   motion-driven mode the outputs at `tc + h` are evaluated on the base moving with them; in
-//!   torque-driven mode they are part of the forward-dynamics inputs (a change restarts the
-//!   integrator at `tc`). At zero every output is the fixed-base one bit for bit.
+//! - **Base motion (SPEC §4).** The `base.*` inputs are held over a step, but for the angular
+//!   velocity, carried by `base.alpha` (`ω + α τ`): in motion-driven mode the outputs at
+//!   `tc + h` are evaluated on the base moving with them; in torque-driven mode they are part of
+//!   the forward-dynamics inputs (a change restarts the integrator at `tc`). At zero every output
+//!   is the fixed-base one bit for bit.
 //! - **Lazy outputs in torque-driven mode.** `fmi2DoStep` stores the new motion state and the
 //!   drive outputs; the kinematics at the new angle (energies, body outputs) is evaluated on the
 //!   first `fmi2GetReal` of such an output after the step, from the same state, so the values

@@ -169,8 +169,9 @@ pub const INPUTS: [Group; 5] = [
         start: &[0.0, 0.0, 0.0],
         min: None,
         description: "Force applied to the bus at the attachment point, in B; held over each \
-                      step. Connect the mechanism's base.force (with load.* = 0), or its \
-                      base.biasForce when load.* carry its mass properties",
+                      step, as the step's mean. Connect the mechanism's base.meanBiasForce when \
+                      load.* carry its mean mass properties (momentum-exact), or its \
+                      base.biasForce (sampled), or base.force with load.* = 0",
     },
     Group {
         name: "torque",
@@ -178,8 +179,10 @@ pub const INPUTS: [Group; 5] = [
         start: &[0.0, 0.0, 0.0],
         min: None,
         description: "Torque about the attachment point applied to the bus, in B; held over \
-                      each step. Connect the mechanism's base.torque (with load.* = 0), or its \
-                      base.biasTorque when load.* carry its mass properties",
+                      each step, as the step's mean. Connect the mechanism's \
+                      base.meanBiasTorque when load.* carry its mean mass properties \
+                      (momentum-exact), or its base.biasTorque (sampled), or base.torque with \
+                      load.* = 0",
     },
     Group {
         name: "load.mass",
@@ -196,7 +199,7 @@ pub const INPUTS: [Group; 5] = [
         start: &[0.0, 0.0, 0.0],
         min: None,
         description: "Centre of mass of the rigid load relative to the attachment point, in B \
-                      (connect the mechanism's com); held over each step",
+                      (connect the mechanism's meanCom, or com); held over each step",
     },
     Group {
         name: "load.inertia",
@@ -205,7 +208,8 @@ pub const INPUTS: [Group; 5] = [
         min: None,
         description: "Inertia tensor of the rigid load about the attachment point, in B: \
                       elements I_xx, I_yy, I_zz, I_xy, I_yz, I_zx (tensor elements, as the \
-                      mechanism's inertia output, which it connects to); held over each step; \
+                      mechanism's meanInertia or inertia outputs, which connect to it); held \
+                      over each step; \
                       bus + load must be positive definite",
     },
 ];

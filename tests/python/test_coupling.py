@@ -21,6 +21,9 @@ sys.path.insert(0, str(ROOT / "examples"))
 import attitude_coupling as ac  # noqa: E402
 import cosim_files  # noqa: E402
 
+sys.path.insert(0, str(ROOT / "scripts"))
+import latch_coupling  # noqa: E402
+
 G = -9.81  # gravity (m/s², along −z) for the fixed-base identities of the triple-SLE
 
 # Free-floating bus + hoop: the communication steps of the momentum table, and the least error
@@ -363,7 +366,7 @@ def test_total_momentum_formula_is_the_direct_sum_over_moving_bodies_on_a_moving
 # --- free-floating bus + hoop: momentum ---------------------------------------------------------
 
 
-@pytest.mark.parametrize("scheme", ["effector-gauss-seidel", "effector-jacobi"])
+@pytest.mark.parametrize("scheme", ["effector-gauss-seidel", "effector-jacobi", "mean-jacobi"])
 @pytest.mark.parametrize("drive, stop", [("cycloidal", 120.0), ("spring", 40.0)])
 def test_free_floating_total_angular_momentum_stays_zero_at_first_order(drive, stop, scheme):
     """Bus + hoop (motion-driven by the cycloidal profile, rest to rest in 120 s; or torque-driven
@@ -392,6 +395,37 @@ def test_free_floating_total_angular_momentum_stays_zero_at_first_order(drive, s
         assert FIRST_ORDER_MIN_RATIO <= ratio <= FIRST_ORDER_MAX_RATIO, (rows[k - 1][0], rows[k][0], ratio)
     # the error is small against the momentum that is being exchanged
     assert rows[-1][1] <= 1e-2 * rows[-1][3]
+
+
+# Issue 12: the mean wiring (the hoop's step means of its bias wrench and mass properties to the
+# bus), Gauss-Seidel: second order over the whole run, the spring deployment's latch included.
+# Measured (|H_total|, N·m·s, at 40/20/10/5 ms; see scripts/latch_coupling.py for the full table):
+MEAN_TABLE_STOP = {"cycloidal": 120.0, "spring": 56.0}
+SECOND_ORDER_MIN_RATIO = 3.2
+SECOND_ORDER_MAX_RATIO = 4.8
+# After the latch (the spring run's end, 1.5 s after it, bus + hoop one rigid body): |H_total| at
+# 10 ms (the issue's bound) and the bus's rate, which momentum conservation says is 0.
+AFTER_LATCH_H_MAX = 1e-3
+
+
+@pytest.mark.parametrize("drive", ["cycloidal", "spring"])
+def test_free_floating_mean_wiring_is_second_order_and_delivers_the_latch(drive):
+    """The default scheme (mean wiring, Gauss-Seidel) over the whole cycloidal deployment and the
+    whole spring deployment with its latch at 54.45 s: the worst |H_total| and |P_total| over the
+    run fall at second order, and after the latch |H_total| and the bus's rate go to 0 with h
+    (the sampled wiring of issue 6 leaves 0.139 N·m·s and 6.6e-5 rad/s as h -> 0)."""
+    stop = MEAN_TABLE_STOP[drive]
+    rows = latch_coupling.table(drive, "mean-gauss-seidel", list(MOMENTUM_STEPS), stop)
+    for k in range(1, len(rows)):
+        for key in ("worst_h", "worst_p"):
+            ratio = rows[k - 1][key] / rows[k][key]
+            assert SECOND_ORDER_MIN_RATIO <= ratio <= SECOND_ORDER_MAX_RATIO, (key, MOMENTUM_STEPS[k], ratio)
+    if drive == "spring":
+        assert all(r["t_latch"] is not None for r in rows)
+        at_10ms = rows[MOMENTUM_STEPS.index(0.01)]
+        assert at_10ms["end_h"] <= AFTER_LATCH_H_MAX and at_10ms["after_h"] <= AFTER_LATCH_H_MAX
+        for k in range(1, len(rows)):
+            assert rows[k]["end_h"] < 0.5 * rows[k - 1]["end_h"] and rows[k]["omega_end"] < 0.5 * rows[k - 1]["omega_end"]
 
 
 def run_or_diverge(*args, **kw):
@@ -505,12 +539,12 @@ def compare_groups(label, got_of, runs):
 
 @pytest.fixture(scope="module")
 def spring_runs():
-    """The master's spring runs (effector wiring) in the variants the hosts below reproduce."""
+    """The master's spring runs (mean wiring) in the variants the hosts below reproduce."""
     run = lambda scheme, first: ac.run_coupled("spring", h=SSP_STEP, stop=SSP_STOP, scheme=scheme, first_inputs=first)  # noqa: E731
     return {
-        "jacobi, zero first inputs": run("effector-jacobi", "zero"),
-        "jacobi, initialized": run("effector-jacobi", "initialized"),
-        "gauss-seidel, initialized": run("effector-gauss-seidel", "initialized"),
+        "jacobi, zero first inputs": run("mean-jacobi", "zero"),
+        "jacobi, initialized": run("mean-jacobi", "initialized"),
+        "gauss-seidel, initialized": run("mean-gauss-seidel", "initialized"),
     }
 
 

@@ -12,7 +12,7 @@ interface-Jacobian scheme):
    way: what the FMUs themselves take (plus one ctypes call each); the difference to (2) is
    fmpy's wrapper (array conversion, status check, list building).
 
-usage: .venv/bin/python tests/python/bench_coupling.py [--stop 120] [--step 0.01] [--repeat 3]
+usage: .venv/bin/python scripts/bench_coupling.py [--stop 120] [--step 0.01] [--repeat 3]
 """
 
 import argparse
@@ -21,7 +21,7 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "examples"))
 import attitude_coupling as ac  # noqa: E402
 
