@@ -23,7 +23,7 @@ fn packaged_fmus_load_and_step_through_their_c_abi() {
 fn check(kind: MechanismKind) {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mech = kind.mechanism();
-    let id = mech.model_identifier;
+    let id = mech.model_identifier.clone();
     let fmu = root.join(format!("target/fmu/{id}.fmu"));
     if !fmu.exists() {
         println!(
@@ -61,7 +61,7 @@ fn check(kind: MechanismKind) {
     let outs = real_outputs(&table);
     let vrs: Vec<u32> = outs.iter().map(|o| o.0).collect();
     let grid = grid(&mech);
-    let rows = run_abi(&api, c, &table, &grid, &mech.scenario, &[], &vrs);
+    let rows = run_abi(&api, c, &table, &grid, mech.scenario.as_ref(), &[], &vrs);
     // SAFETY: live instance, freed once.
     unsafe { (api.free_instance)(c) };
     let reference = reference(&mech, &mech.default_values(), &grid);
@@ -74,10 +74,26 @@ fn check(kind: MechanismKind) {
             );
         }
     }
-    // A packaged binary serves only its own model: the other mechanisms' GUIDs are refused.
+    // A packaged binary serves the model its resources/model.toml names: given the FMU's
+    // resource location, the other models' GUIDs are refused; without one it serves them all.
+    let uri = packaged_resources(&mut zip, &dir);
+    let own = instantiate_at(&api, &description::guid(&table), Some(&uri));
+    assert!(
+        !own.is_null(),
+        "{id} refused its own GUID with its resources"
+    );
+    // SAFETY: live instance, freed once.
+    unsafe { (api.free_instance)(own) };
     for other in MechanismKind::ALL.into_iter().filter(|k| *k != kind) {
         let g = description::guid(&VariableTable::new(other.mechanism()));
-        assert!(instantiate(&api, &g, None).is_null(), "{id} accepted {g}");
+        assert!(
+            instantiate_at(&api, &g, Some(&uri)).is_null(),
+            "{id} accepted {g} with its resources"
+        );
+        let c = instantiate_at(&api, &g, None);
+        assert!(!c.is_null(), "{id} refused {g} without resources");
+        // SAFETY: live instance, freed once.
+        unsafe { (api.free_instance)(c) };
     }
     drop(lib);
     let _ = std::fs::remove_dir_all(dir);
