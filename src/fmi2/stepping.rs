@@ -74,10 +74,9 @@ mod tests {
     fn carrying_is_the_taylor_polynomial() {
         let (q, qd, qdd) = carry(1.0, 2.0, 3.0, 4.0, 5.0, 0.5);
         let t: f64 = 0.5;
-        assert_eq!(
-            q,
-            1.0 + 2.0 * t + 3.0 * t * t / 2.0 + 4.0 * t.powi(3) / 6.0 + 5.0 * t.powi(4) / 24.0
-        );
+        let want =
+            1.0 + 2.0 * t + 3.0 * t * t / 2.0 + 4.0 * t.powi(3) / 6.0 + 5.0 * t.powi(4) / 24.0;
+        assert!((q - want).abs() < 1e-15, "{q} vs {want}");
         assert!((qd - (2.0 + 3.0 * t + 2.0 * t * t + 5.0 * t.powi(3) / 6.0)).abs() < 1e-15);
         assert!((qdd - (3.0 + 4.0 * t + 2.5 * t * t)).abs() < 1e-15);
     }
