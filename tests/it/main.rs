@@ -23,3 +23,4 @@ mod mobility_cases;
 mod screw_props;
 mod sle3_kinematics;
 mod strategies;
+mod view;
