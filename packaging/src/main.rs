@@ -4,19 +4,24 @@
 //!   choosing by the `resources/model.toml` of the FMU it sits in) and zips it deterministically
 //!   into each FMU with its `modelDescription.xml` (rendered from the rlib: the same string as the
 //!   committed file), `resources/model.toml`, `documentation/index.html` (with the 3D view) and
-//!   `model.png`, into
-//!   `target/fmu/<modelIdentifier>.fmu`.
+//!   `model.png`, into `target/fmu/<modelIdentifier>.fmu`; the binary without its debug info,
+//!   which stays in `target/fmu/debug/` (module `strip`).
 //! - `cargo xtask run`: the README's main job: the FMUs, the CLI's default deployments into
 //!   `out/`, each FMU's default experiment through fmpy into `out/fmu/` (CSV and SVG plots), and
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
 //!   attitude-coupling example `examples/attitude_coupling.py` (hoop on the spacecraft bus, both
-//!   drives) into `out/coupling/`; each FMU's page with its 3D view goes to `out/view/`.
+//!   drives) into `out/coupling/`; each FMU's page with its 3D view goes to `out/view/`; and a
+//!   small design sweep on Dask (`examples/sweep.py`) into `out/sweep/`.
 //! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv,
-//!   Debian's Chromium when missing (the browser test) and `pytest tests/python`.
+//!   Debian's Chromium when missing (the browser test) and `pytest tests/python`, and the second
+//!   importer's tests (`tests/fmi-crate`, the `fmi` crate; libclang-dev installed when missing).
+//! - `cargo xtask fmi-crate`: those last tests alone (after `cargo xtask fmu`).
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
 
 mod doc;
+mod extras;
+mod strip;
 
 use screwfmu::fmi2::unit::{Served, Table};
 use screwfmu::sim::{DEFAULT_HOOP_SIDES, Mechanism, MechanismKind};
@@ -39,7 +44,8 @@ fn main() -> ExitCode {
         Some("fmu") => parse_fmu_options(&args[1..]).and_then(|o| build_fmus(&o).map(|_| ())),
         Some("run") => run_main_job(),
         Some("test") => run_tests(),
-        _ => Err("usage: cargo xtask fmu [--hoop-n N] | run | test".into()),
+        Some("fmi-crate") => extras::fmi_crate_tests(),
+        _ => Err("usage: cargo xtask fmu [--hoop-n N] | run | test | fmi-crate".into()),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
@@ -130,7 +136,14 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
     let out_dir = root().join("target/fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let so = build_binary()?;
-    let binary = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+    let stripped = strip::strip_binary(&so)?;
+    let binary = std::fs::read(&stripped.binary)
+        .map_err(|e| format!("{}: {e}", stripped.binary.display()))?;
+    println!(
+        "xtask: the FMU binary without debug info: {} bytes (debug info in {})",
+        binary.len(),
+        stripped.debug.display()
+    );
     let mut fmus = Vec::new();
     for served in units(o) {
         let model_file = served.model_file();
@@ -317,6 +330,7 @@ fn run_main_job() -> Res<()> {
             &format!("examples/attitude_coupling.py --drive {drive} (hoop on the spacecraft bus)"),
         )?;
     }
+    extras::small_sweep(&py)?;
     println!("xtask: main job done: FMUs in target/fmu/, results in out/");
     Ok(())
 }
@@ -470,6 +484,7 @@ fn run_tests() -> Res<()> {
         Command::new(py).args(["-m", "pytest", "tests/python", "-q"]),
         "pytest tests/python",
     )?;
+    extras::fmi_crate_tests()?;
     println!("xtask: all tests passed");
     Ok(())
 }
