@@ -31,20 +31,24 @@
 //! [`CLOSURE_TOLERANCE`] (rad and m).
 //!
 //! # Determinism: anchors
-//! When the model is built, [`follow`] walks the drive range from the described configuration in
-//! both directions by predictor–corrector continuation with adaptive steps, and stores *anchors*:
-//! drive angles `q_k` with `θ(q_k)`, the rates per unit drive `u = dθ/dq` and `w = d²θ/dq²`
-//! (the engine's `rate_ratios` and `accel_bias`). Every placement at `q` starts from the anchor
-//! nearest to `q` with the second-order Taylor predictor `θ_k + u_k Δ + ½ w_k Δ²` (`Δ = q − q_k`)
-//! and corrects it by Newton. The start depends on `q` alone and the anchors are immutable, so
-//! the same `q` gives the same configuration bit for bit whatever was evaluated before (an FMU's
-//! state restore, step-size independence). The steps are chosen so that the predictor error is
-//! at most [`STEP_TOLERANCE`] over a whole step, about an eighth of it at the half step an
-//! evaluation sees at most: one Newton step then reaches the tolerance.
+//! When the model is built, the continuation walks the drive range from the described configuration in
+//! both directions by predictor–corrector continuation with adaptive steps (predictor: Taylor
+//! from the latest anchor to third order; corrector: the Newton iteration above), and stores
+//! *anchors*: drive angles `q_k` with `θ(q_k)`, the rates per unit drive `u = dθ/dq` and
+//! `w = d²θ/dq²` (the engine's `rate_ratios` and `accel_bias`, solved at each anchor).
+//! Every placement at `q` then starts from the quintic Hermite interpolant of `θ, u, w` at the
+//! two anchors around `q` (the second-order Taylor predictor `θ_k + u_k Δ + ½ w_k Δ²` of the
+//! outermost anchor beyond them) and corrects it by Newton. The start depends on `q` alone and
+//! the anchors are immutable, so the same `q` gives the same configuration bit for bit whatever
+//! was evaluated before (an FMU's state restore, step-size independence). A step is accepted
+//! when the interpolant's error at its midpoint, where it is largest, is at most
+//! [`STEP_TOLERANCE`]: every placement then starts that close, and one Newton step (quadratic
+//! convergence) reaches the tolerance, or none.
 //!
 //! # Failures are values
 //! [`ClosureError`], each naming `q`, the loop (its cut joint) and the residual:
-//! - no convergence within [`MAX_NEWTON_ITERATIONS`];
+//! - no convergence within [`MAX_NEWTON_ITERATIONS`], or a step that does not shrink the
+//!   residual by [`STAGNATION_RATIO`] (no solution nearby, or a rounding floor);
 //! - a singular configuration: the factorization's rank drops, or its reciprocal condition
 //!   estimate is below [`MIN_CONDITION`];
 //! - a branch change: the corrector moves the joints by more than [`BRANCH_RATIO`] times the
@@ -78,6 +82,12 @@ pub const CLOSURE_TOLERANCE: f64 = 1e-12;
 /// module docs); the margin covers the continuation's longer steps and near-singular places.
 pub const MAX_NEWTON_ITERATIONS: usize = 10;
 
+/// After its first two steps, a Newton step must shrink the largest residual at least by this
+/// factor: near a solution the convergence is quadratic (orders of magnitude per step), so a
+/// step that does not halve the residual means no solution nearby or a rounding floor above
+/// the tolerance, and iterating further would be wasted work.
+pub const STAGNATION_RATIO: f64 = 0.5;
+
 /// Smallest reciprocal condition estimate (relative pivot) accepted. Below it the residual
 /// tolerance no longer pins the joint angles (their error is about the residual over this), and
 /// the rates lose as many digits: the configuration counts as singular.
@@ -92,10 +102,10 @@ pub const BRANCH_RATIO: f64 = 0.25;
 /// rounding when the predictor step is zero, far below any distance between assembly modes.
 pub const BRANCH_FLOOR: f64 = 1e-9;
 
-/// Largest predictor error (rad, any joint) accepted over a whole continuation step, forward and
-/// back. An evaluation starts at most half a step from an anchor, where the error of a
-/// second-order predictor is about an eighth of this, so that one Newton step (quadratic
-/// convergence) reaches [`CLOSURE_TOLERANCE`].
+/// Largest error (rad, any joint) of the Hermite interpolant between two neighbouring anchors,
+/// measured at their midpoint (where it is largest). Every placement between them starts at
+/// most this far from the solution, so that one Newton step (quadratic convergence: about the
+/// square of this, relative to the mechanism's size) reaches [`CLOSURE_TOLERANCE`].
 pub const STEP_TOLERANCE: f64 = 1e-7;
 
 /// Longest continuation step, as a fraction of the drive range: enough anchors along the path to
@@ -362,6 +372,9 @@ enum Predictor<'a> {
     Taylor(AnchorRef<'a>),
     /// The quintic Hermite interpolant of `θ, u, w` at two anchors (between them).
     Hermite(AnchorRef<'a>, AnchorRef<'a>),
+    /// The continuation's step beyond its latest anchor (the second): Taylor to third order,
+    /// the third derivative from the change of `w` since the anchor before (the first).
+    Extrapolate(AnchorRef<'a>, AnchorRef<'a>),
 }
 
 impl Predictor<'_> {
@@ -372,6 +385,11 @@ impl Predictor<'_> {
             Predictor::Taylor(a) => {
                 let dq = q - a.q;
                 a.theta[j] + a.rate[j] * dq + 0.5 * a.accel[j] * dq * dq
+            }
+            Predictor::Extrapolate(p, a) => {
+                let dq = q - a.q;
+                let jerk = (a.accel[j] - p.accel[j]) / (a.q - p.q);
+                a.theta[j] + dq * (a.rate[j] + dq * (0.5 * a.accel[j] + dq * jerk / 6.0))
             }
             Predictor::Hermite(a, b) => {
                 let h = b.q - a.q;
@@ -396,7 +414,7 @@ impl Predictor<'_> {
 
     fn nearest(&self, q: f64) -> AnchorRef<'_> {
         match *self {
-            Predictor::Taylor(a) => a,
+            Predictor::Taylor(a) | Predictor::Extrapolate(_, a) => a,
             Predictor::Hermite(a, b) => {
                 if q - a.q <= b.q - q {
                     a
@@ -454,6 +472,7 @@ fn newton_capped(
     let mut first = (0.0, 0);
     let mut correction = 0.0f64;
     let mut it = 0;
+    let mut previous = f64::INFINITY;
     loop {
         let (worst, wl) = place_joints(model, lc, cw, &mut placement.joints, screws);
         if it == 0 {
@@ -466,7 +485,9 @@ fn newton_capped(
                 correction,
             });
         }
-        if it >= cap || !worst.is_finite() {
+        let stagnates = it >= 2 && worst > STAGNATION_RATIO * previous;
+        previous = worst;
+        if it >= cap || stagnates || !worst.is_finite() {
             return Err(ClosureError::NoConvergence {
                 q,
                 cut: cut_name(model, wl),
@@ -726,10 +747,15 @@ fn attempt(
     model: &Model,
     lc: &LoopClosure,
     data: &mut Data,
+    before: Option<&Owned>,
     from: &Owned,
     t: f64,
 ) -> Result<(Owned, f64), ClosureError> {
-    let solved = newton(model, lc, data, Predictor::Taylor(from.as_ref()), t)?;
+    let pred = match before {
+        Some(p) => Predictor::Extrapolate(p.as_ref(), from.as_ref()),
+        None => Predictor::Taylor(from.as_ref()),
+    };
+    let solved = newton(model, lc, data, pred, t)?;
     finish(model, lc, data, t, &solved);
     solve_rates(model, data).map_err(|e| rates_error(model, data, t, e))?;
     let condition = check_rates(model, data, &from.rate, t)?;
@@ -848,6 +874,8 @@ fn follow_one(
     let mut h = max_step;
     let mut out: Vec<Owned> = Vec::new();
     let mut searches = 0;
+    // A step right after a shortened one is not lengthened (no oscillation at a hard place).
+    let mut shortened = false;
     loop {
         let a = out.last().unwrap_or(start);
         let remaining = if dir > 0.0 {
@@ -874,13 +902,22 @@ fn follow_one(
         // The interpolation error grows like the sixth power of the step: the next step aims at
         // 0.9 of the tolerance, between a quarter and twice this one.
         let resize = |err: f64| (0.9 * (STEP_TOLERANCE / err).powf(1.0 / 6.0)).clamp(0.25, 2.0);
-        match attempt(model, lc, data, a, t) {
+        let before = match out.len() {
+            0 => None,
+            1 => Some(start),
+            n => Some(&out[n - 2]),
+        };
+        let r = attempt(model, lc, data, before, a, t);
+        match r {
             Ok((_, err)) if err > STEP_TOLERANCE && can_halve => {
                 h = step * resize(err).min(0.5);
+                shortened = true;
             }
             Ok((b, err)) => {
                 out.push(b);
-                h = (step * resize(err)).min(max_step);
+                let factor = resize(err);
+                h = (step * if shortened { factor.min(1.0) } else { factor }).min(max_step);
+                shortened = false;
                 let n = out.len();
                 let trio = match n {
                     0 | 1 => None,
@@ -899,7 +936,10 @@ fn follow_one(
                     }
                 }
             }
-            Err(_) if can_halve => h = 0.5 * step,
+            Err(_) if can_halve => {
+                h = 0.5 * step;
+                shortened = true;
+            }
             Err(error) => return (out, Some(Stop { q: t, error })),
         }
     }
