@@ -9,8 +9,8 @@
 //! valgrind --tool=callgrind --callgrind-out-file=/dev/null target/release/deps/closure_count-* sle3-closure 1000
 //! ```
 //!
-//! Cases: `sle3-closed`, `sle3-closure`, `hoop<N>-closed`, `hoop<N>-closure`, `hoop<N>-build`
-//! (the build alone, count ignored). Prints the case and the sum of the torques (so that
+//! Cases: `sle3-closed`, `sle3-closure`, `sle3-build`, `hoop<N>-closed`, `hoop<N>-closure`,
+//! `hoop<N>-build` (the build alone, count ignored: compare with `-closed` and a count of 0). Prints the case and the sum of the torques (so that
 //! nothing is optimized away). Figures in BENCHMARKS.md ("Loop closure").
 
 use screwfmu::graph::BodyId;
@@ -40,6 +40,12 @@ fn main() {
         let closed = sle3::build(&sle3::TripleSleParams::default()).expect("model");
         let model = match kind {
             "closed" => closed,
+            "build" => {
+                let m = from_closed(&closed, 0.1, 0.0, std::f64::consts::FRAC_PI_2);
+                let anchors = m.loop_closure().map_or(0, |c| c.anchor_angles().len());
+                println!("{case}: {anchors} anchors");
+                return;
+            }
             _ => from_closed(&closed, 0.1, 0.0, std::f64::consts::FRAC_PI_2),
         };
         let mut data = Data::new(&model);
@@ -69,7 +75,8 @@ fn main() {
             "closed" => closed,
             "build" => {
                 let m = from_closed(&closed, 10f64.to_radians(), 0.0, p.phi);
-                println!("{case}: {} anchors", m.loop_closure().map_or(0, |c| c.anchor_angles().len()));
+                let anchors = m.loop_closure().map_or(0, |c| c.anchor_angles().len());
+                println!("{case}: {anchors} anchors");
                 return;
             }
             _ => from_closed(&closed, 10f64.to_radians(), 0.0, p.phi),
