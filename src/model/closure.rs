@@ -10,7 +10,7 @@ use nalgebra::{Point3, Unit, Vector3};
 /// the drive's, which is `q − drive_angle`). An anchor is a drive angle `q_k` at which the
 /// configuration was found by continuation from the described one when the model was built,
 /// with its joint angles `θ(q_k)`, rates `u = dθ/dq` and second derivatives `w = d²θ/dq²`.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, PartialEq)]
 pub struct LoopClosure {
     /// Unit direction of every joint axis in the described configuration (world frame).
     pub(crate) axes: Vec<Unit<Vector3<f64>>>,
@@ -26,6 +26,20 @@ pub struct LoopClosure {
     pub(crate) below: Option<Stop>,
     /// Why the continuation stopped above the highest anchor, if it did before the range's end.
     pub(crate) above: Option<Stop>,
+}
+
+impl std::fmt::Debug for LoopClosure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let q = &self.anchors.q;
+        f.debug_struct("LoopClosure")
+            .field("joints", &self.axes.len())
+            .field("drive_angle", &self.drive_angle)
+            .field("anchors", &q.len())
+            .field("anchored", &(q.first(), q.last()))
+            .field("below", &self.below)
+            .field("above", &self.above)
+            .finish()
+    }
 }
 
 /// Where and why the continuation stopped.
