@@ -5,10 +5,14 @@
 //!
 //! SpacecraftBus.fmu (issue 6): one step with every output read, at h = 1 ms and 10 ms.
 //!
+//! Per-call cost of the FMI layer (issue 14: the handle table): a call that does no work, one
+//! that reads one output, and the first from two threads on two instances at once.
+//!
 //! `cargo bench --bench fmi2_step`. Uses the packaged `target/fmu/<id>.fmu` binary (loaded with
-//! libloading, as an importer does) when it exists, else the rlib's exports.
+//! libloading, as an importer does) when it exists, else the rlib's exports;
+//! `SCREWFMU_BENCH_FMUS=<dir>` takes the FMUs from another folder (an A/B of two builds).
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group};
 use screwfmu::fmi2::description;
 use screwfmu::fmi2::ffi::*;
 use screwfmu::sim::MechanismKind;
@@ -41,6 +45,7 @@ type GetInt = unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut i32) -
 type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status;
 type SetInt = unsafe extern "C" fn(fmi2Component, *const u32, usize, *const i32) -> fmi2Status;
 type Free = unsafe extern "C" fn(fmi2Component);
+type RealStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut f64) -> fmi2Status;
 
 struct Fns {
     inst: Instantiate,
@@ -53,10 +58,16 @@ struct Fns {
     seti: SetInt,
     step: DoStep,
     free: Free,
+    real_status: RealStatus,
 }
 
 fn load(id: &str) -> (Option<libloading::Library>, Fns, &'static str) {
-    let fmu = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("target/fmu/{id}.fmu"));
+    // SCREWFMU_BENCH_FMUS: another folder of packaged FMUs (an A/B against an older build).
+    let dir = std::env::var_os("SCREWFMU_BENCH_FMUS").map_or_else(
+        || std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu"),
+        std::path::PathBuf::from,
+    );
+    let fmu = dir.join(format!("{id}.fmu"));
     if let Ok(f) = std::fs::File::open(&fmu) {
         let mut z = zip::ZipArchive::new(f).unwrap();
         let mut bin = Vec::new();
@@ -81,6 +92,7 @@ fn load(id: &str) -> (Option<libloading::Library>, Fns, &'static str) {
                 seti: *lib.get(b"fmi2SetInteger\0").unwrap(),
                 step: *lib.get(b"fmi2DoStep\0").unwrap(),
                 free: *lib.get(b"fmi2FreeInstance\0").unwrap(),
+                real_status: *lib.get(b"fmi2GetRealStatus\0").unwrap(),
             };
             return (Some(lib), fns, "packaged binary");
         }
@@ -97,6 +109,7 @@ fn load(id: &str) -> (Option<libloading::Library>, Fns, &'static str) {
         seti: fmi2_set_integer,
         step: fmi2_do_step,
         free: fmi2_free_instance,
+        real_status: fmi2_get_real_status,
     };
     (None, fns, "rlib exports (FMU not packaged)")
 }
@@ -470,5 +483,142 @@ fn bus(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench, engine, torque, bus);
-criterion_main!(benches);
+criterion_group!(benches, bench, engine, torque, bus, call_cost);
+
+/// `SCREWFMU_COUNT_CALLS=N cargo bench --bench fmi2_step` makes N `fmi2GetRealStatus` calls on
+/// one TripleSLE instance and exits, without criterion: run it under `valgrind --tool=callgrind`
+/// with N = 0 and N = 100 000, and the difference of the two instruction counts over 100 000 is
+/// the instructions per call (machine-load independent, unlike the timings).
+///
+/// `SCREWFMU_COUNT_STEPS=N` does the same with N TripleSLE steps of the first benchmark (set 3
+/// inputs, `fmi2DoStep`, get every Real output and `dof`).
+fn count_calls(n: u64, steps: bool) {
+    let mech = MechanismKind::TripleSle.mechanism();
+    let (_lib, f, what) = load(mech.model_identifier);
+    let table = VariableTable::new(mech);
+    let guid = CString::new(description::guid(&table)).unwrap();
+    let a = torque_instance(&f, &table, &guid, &[], None);
+    let mut t = 0.0;
+    if steps {
+        // SAFETY: the instance is freed; a new motion-driven one is stepped below.
+        unsafe { (f.free)(a) };
+        let command = |t: f64| [0.8 + 0.5 * t.sin(), 0.5 * t.cos(), -0.5 * t.sin()];
+        let reals: Vec<u32> = table
+            .vars
+            .iter()
+            .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+            .map(|v| v.vr)
+            .collect();
+        let dof = [table.by_name("dof").unwrap().vr];
+        let inputs: Vec<u32> = ["angle_in", "speed_in", "accel_in"]
+            .iter()
+            .map(|n| table.by_name(n).unwrap().vr)
+            .collect();
+        let mut out = vec![0.0; reals.len()];
+        let mut d = [0i32];
+        let name = CString::new("count").unwrap();
+        // SAFETY: the FMI calling sequence with valid arguments; freed once.
+        unsafe {
+            let c = (f.inst)(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                null(),
+                null(),
+                0,
+                0,
+            );
+            assert_eq!((f.setup)(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!((f.enter)(c), fmi2OK);
+            assert_eq!(
+                (f.set)(c, inputs.as_ptr(), 3, command(0.0).as_ptr()),
+                fmi2OK
+            );
+            assert_eq!((f.exit)(c), fmi2OK);
+            for k in 0..n {
+                let t = k as f64 * 1e-3;
+                (f.set)(c, inputs.as_ptr(), 3, command(t).as_ptr());
+                assert_eq!((f.step)(c, t, (k + 1) as f64 * 1e-3 - t, 1), fmi2OK);
+                (f.get)(c, reals.as_ptr(), reals.len(), out.as_mut_ptr());
+                (f.geti)(c, dof.as_ptr(), 1, d.as_mut_ptr());
+            }
+            (f.free)(c);
+        }
+        eprintln!("fmi2_step: {n} TripleSLE steps through the {what}");
+        return;
+    }
+    for _ in 0..n {
+        // SAFETY: a live instance and a valid out pointer.
+        let s = unsafe { (f.real_status)(a, fmi2LastSuccessfulTime, &mut t) };
+        std::hint::black_box(s);
+    }
+    // SAFETY: freed once.
+    unsafe { (f.free)(a) };
+    eprintln!("fmi2_step: {n} calls of fmi2GetRealStatus through the {what}");
+}
+
+fn main() {
+    let count = |var: &str| std::env::var(var).ok().and_then(|s| s.parse().ok());
+    if let Some(n) = count("SCREWFMU_COUNT_CALLS") {
+        return count_calls(n, false);
+    }
+    if let Some(n) = count("SCREWFMU_COUNT_STEPS") {
+        return count_calls(n, true);
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}
+
+/// What one FMI call costs the host when the FMU does almost nothing: `fmi2GetRealStatus`
+/// (`fmi2LastSuccessfulTime`) and `fmi2GetReal` of one output on an initialized TripleSLE,
+/// and the same `fmi2GetRealStatus` from two threads at once, each on its own instance (wall
+/// time per call and thread: a global lock would show here).
+fn call_cost(c: &mut Criterion) {
+    let mech = MechanismKind::TripleSle.mechanism();
+    let (_lib, f, what) = load(mech.model_identifier);
+    eprintln!("fmi2_step calls: TripleSLE: using the {what}");
+    let table = VariableTable::new(mech);
+    let guid = CString::new(description::guid(&table)).unwrap();
+    let angle = [table.by_name("angle").unwrap().vr];
+    let a = torque_instance(&f, &table, &guid, &[], None);
+    let b = torque_instance(&f, &table, &guid, &[], None);
+    let mut g = c.benchmark_group("FMI call");
+    let mut t = 0.0;
+    g.bench_function("fmi2GetRealStatus(fmi2LastSuccessfulTime)", |bch| {
+        // SAFETY: a live, initialized instance and a valid out pointer.
+        bch.iter(|| unsafe { (f.real_status)(a, fmi2LastSuccessfulTime, &mut t) })
+    });
+    g.bench_function("fmi2GetReal of 1 output", |bch| {
+        // SAFETY: as above, one-element arrays.
+        bch.iter(|| unsafe { (f.get)(a, angle.as_ptr(), 1, &mut t) })
+    });
+    // Components are plain integers or pointers to the host: send them as such.
+    let (ua, ub) = (a as usize, b as usize);
+    g.bench_function(
+        "fmi2GetRealStatus, 2 threads at once on 2 instances (per call and thread)",
+        |bch| {
+            let rs = f.real_status;
+            bch.iter_custom(|n| {
+                let run = move |c: usize| {
+                    let c = c as fmi2Component;
+                    let mut x = 0.0;
+                    let t0 = std::time::Instant::now();
+                    for _ in 0..n {
+                        // SAFETY: as above.
+                        unsafe { rs(c, fmi2LastSuccessfulTime, &mut x) };
+                    }
+                    t0.elapsed()
+                };
+                let other = std::thread::spawn(move || run(ub));
+                let mine = run(ua);
+                mine.max(other.join().unwrap())
+            })
+        },
+    );
+    g.finish();
+    // SAFETY: freed once.
+    unsafe {
+        (f.free)(a);
+        (f.free)(b);
+    }
+}

@@ -5,11 +5,11 @@
 
 use super::common::Category;
 use super::ffi::*;
-use super::guard::{Call, Component, guard, send, slice, slice_mut, string};
+use super::guard::{Call, Component, free_instance, guard, send, slice, slice_mut, string};
+use super::handles::{self, Kind, Object};
+use super::panics::Scope;
 use super::status::{Fmi2Error, Fmi2Res};
-use super::unit::FmuState;
-use std::ffi::{CString, c_char, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::ffi::{CString, c_char};
 
 macro_rules! exports {
     (@ret) => { "void" };
@@ -19,8 +19,9 @@ macro_rules! exports {
             $(#[doc = $doc])*
             ///
             /// # Safety
-            /// The FMI 2.0 contract: `c` is NULL or an instance from `fmi2Instantiate` not yet
-            /// freed, and every pointer is NULL or valid for the sizes given.
+            /// The FMI 2.0 contract for what cannot be checked: every array and string pointer
+            /// is NULL or valid for the sizes given (docs/robustness.md). Instances and FMU
+            /// states are handles, checked against the handle table: any value is safe.
             #[unsafe(export_name = $cname)]
             pub unsafe extern "C" fn $rname($($arg: $ty),*) $(-> $ret)? $body
         )*
@@ -104,7 +105,13 @@ fn instantiate(
             let inst = table.instantiate(&name, g, resource.as_deref(), logging_on);
             let mut comp = Component::new(inst, functions.as_ref());
             comp.flush();
-            return Box::into_raw(Box::new(comp)).cast::<c_void>();
+            return match handles::insert(Kind::Instance, Object::Instance(Box::new(comp))) {
+                Ok(h) => h.to_raw(),
+                Err(_) => fail(format!(
+                    "no room for another instance ({} instances and FMU states are alive)",
+                    handles::MAX_SLOTS
+                )),
+            };
         }
         known.push(g);
     }
@@ -140,15 +147,22 @@ exports! {
         let _ = visible;
         // SAFETY: each string is NULL or NUL-terminated, `functions` NULL or valid (FMI contract).
         let args = unsafe { (string(instance_name), string(fmu_guid), string(resource_location), functions.as_ref().copied()) };
-        catch_unwind(AssertUnwindSafe(|| instantiate(args.0, fmu_type, args.1, args.2, args.3, logging_on != fmi2False))).unwrap_or(std::ptr::null_mut())
-    }
-    /// `fmi2FreeInstance`: works in every state, also after a panic.
-    "fmi2FreeInstance" => fn fmi2_free_instance(c: fmi2Component) {
-        if !c.is_null() {
-            // SAFETY: `c` came from Box::into_raw in fmi2Instantiate and is freed once (FMI contract).
-            let comp = unsafe { Box::from_raw(c.cast::<Component>()) };
-            let _ = catch_unwind(AssertUnwindSafe(move || drop(comp)));
+        let logger = args.3.and_then(|f| f.logger);
+        let scope = Scope::new(logger.is_some(), args.0.as_deref().unwrap_or_default());
+        match scope.run(|| instantiate(args.0.clone(), fmu_type, args.1, args.2, args.3, logging_on != fmi2False)) {
+            Ok(c) => c,
+            Err(what) => {
+                let env = args.3.map_or(std::ptr::null_mut(), |f| f.componentEnvironment);
+                let name = CString::new(args.0.unwrap_or_default().replace('\0', "")).unwrap_or_default();
+                send(logger, env, &name, Category::Fatal, &format!("fmi2Instantiate: internal error (panic: {what})"));
+                std::ptr::null_mut()
+            }
         }
+    }
+    /// `fmi2FreeInstance`: works in every state, also after a panic; frees the instance's FMU
+    /// states; a second call, or any value that is not a live instance, does nothing.
+    "fmi2FreeInstance" => fn fmi2_free_instance(c: fmi2Component) {
+        free_instance(c)
     }
     /// `fmi2SetupExperiment`.
     "fmi2SetupExperiment" => fn fmi2_setup_experiment(c: fmi2Component, tolerance_defined: fmi2Boolean, tolerance: fmi2Real, start_time: fmi2Real, stop_time_defined: fmi2Boolean, stop_time: fmi2Real) -> fmi2Status {
@@ -213,59 +227,34 @@ exports! {
         // SAFETY: `vr` holds `nvr` elements (FMI contract).
         guard(c, Call::SetString, |i| i.no_such_type(unsafe { slice(vr, nvr, "vr[]") }?, "String"))
     }
-    /// `fmi2GetFMUstate`: a new state, or the given one overwritten.
+    /// `fmi2GetFMUstate`: a new state when `*state` is NULL, else over the given one (which
+    /// must be this instance's).
     "fmi2GetFMUstate" => fn fmi2_get_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-        guard(c, Call::GetFMUstate, |i| {
-            // SAFETY: `state` is NULL or points to an fmi2FMUstate (FMI contract).
-            let slot = unsafe { state.as_mut() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
-            let saved = Box::new(i.get_state());
-            if slot.is_null() {
-                *slot = Box::into_raw(saved).cast::<c_void>();
-            } else {
-                // SAFETY: a non-NULL FMU state is one this FMU allocated in fmi2GetFMUstate or
-                // fmi2DeSerializeFMUstate and has not freed (FMI contract).
-                unsafe { *slot.cast::<FmuState>() = *saved };
-            }
-            Ok(Fmi2Res::Ok)
-        })
+        // SAFETY: `state` is NULL or points to an fmi2FMUstate (FMI contract).
+        guard(c, Call::GetFMUstate, |i| { let out = unsafe { state.as_mut() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?; let s = i.get_state(); i.store_state(out, s) })
     }
     /// `fmi2SetFMUstate`.
     "fmi2SetFMUstate" => fn fmi2_set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-        guard(c, Call::SetFMUstate, |i| {
-            // SAFETY: a non-NULL FMU state is one this FMU allocated and has not freed.
-            let s = unsafe { state.cast::<FmuState>().as_ref() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
-            i.set_state(s)
-        })
+        guard(c, Call::SetFMUstate, |i| i.with_state(state, |u, s| u.set_state(s)))
     }
-    /// `fmi2FreeFMUstate`.
+    /// `fmi2FreeFMUstate`: frees `*state` and sets it to NULL (NULL: nothing to do).
     "fmi2FreeFMUstate" => fn fmi2_free_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-        guard(c, Call::FreeFMUstate, |_| {
-            // SAFETY: `state` is NULL or points to an fmi2FMUstate (FMI contract).
-            if let Some(slot) = unsafe { state.as_mut() } && !slot.is_null() {
-                // SAFETY: allocated by Box::into_raw in this module, freed once, then cleared.
-                drop(unsafe { Box::from_raw(slot.cast::<FmuState>()) });
-                *slot = std::ptr::null_mut();
-            }
-            Ok(Fmi2Res::Ok)
-        })
+        // SAFETY: `state` is NULL or points to an fmi2FMUstate (FMI contract).
+        guard(c, Call::FreeFMUstate, |i| unsafe { state.as_mut() }.map_or(Ok(Fmi2Res::Ok), |s| i.free_state(s)))
     }
     /// `fmi2SerializedFMUstateSize`.
     "fmi2SerializedFMUstateSize" => fn fmi2_serialized_fmu_state_size(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
         guard(c, Call::SerializedFMUstateSize, |i| {
-            // SAFETY: a non-NULL FMU state is one this FMU allocated and has not freed.
-            let s = unsafe { state.cast::<FmuState>().as_ref() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
             // SAFETY: `size` is NULL or valid for writing (FMI contract).
             let out = unsafe { size.as_mut() }.ok_or_else(|| Fmi2Error::error("argument size is NULL"))?;
-            *out = i.serialize_state(s)?.len();
+            *out = i.with_state(state, |u, s| u.serialize_state(s))?.len();
             Ok(Fmi2Res::Ok)
         })
     }
-    /// `fmi2SerializeFMUstate`.
+    /// `fmi2SerializeFMUstate`: writes nothing unless the whole state fits in `size` bytes.
     "fmi2SerializeFMUstate" => fn fmi2_serialize_fmu_state(c: fmi2Component, state: fmi2FMUstate, serialized_state: *mut fmi2Byte, size: usize) -> fmi2Status {
         guard(c, Call::SerializeFMUstate, |i| {
-            // SAFETY: a non-NULL FMU state is one this FMU allocated and has not freed.
-            let s = unsafe { state.cast::<FmuState>().as_ref() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
-            let bytes = i.serialize_state(s)?;
+            let bytes = i.with_state(state, |u, s| u.serialize_state(s))?;
             if size < bytes.len() {
                 return Err(Fmi2Error::error(format!("buffer of {size} bytes is smaller than the {} bytes of the state", bytes.len())));
             }
@@ -276,21 +265,16 @@ exports! {
         })
     }
     /// `fmi2DeSerializeFMUstate`: the header (magic, version, GUID), sizes and checksum are
-    /// checked before anything is trusted.
+    /// checked before anything is trusted; a new state when `*state` is NULL, else over the
+    /// given one.
     "fmi2DeSerializeFMUstate" => fn fmi2_de_serialize_fmu_state(c: fmi2Component, serialized_state: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
         guard(c, Call::DeSerializeFMUstate, |i| {
             // SAFETY: `serialized_state` holds `size` bytes (FMI contract).
             let bytes = unsafe { slice(serialized_state.cast::<u8>(), size, "serializedState[]") }?;
             // SAFETY: `state` is NULL or points to an fmi2FMUstate (FMI contract).
-            let slot = unsafe { state.as_mut() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
-            let saved = Box::new(i.deserialize_state(bytes)?);
-            if slot.is_null() {
-                *slot = Box::into_raw(saved).cast::<c_void>();
-            } else {
-                // SAFETY: a non-NULL FMU state is one this FMU allocated and has not freed.
-                unsafe { *slot.cast::<FmuState>() = *saved };
-            }
-            Ok(Fmi2Res::Ok)
+            let out = unsafe { state.as_mut() }.ok_or_else(|| Fmi2Error::error("argument FMUstate is NULL"))?;
+            let saved = i.deserialize_state(bytes)?;
+            i.store_state(out, saved)
         })
     }
     /// `fmi2GetDirectionalDerivative` (not provided: `providesDirectionalDerivative="false"`).

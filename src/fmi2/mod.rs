@@ -2,8 +2,11 @@
 //!
 //! - [`ffi`]: the standard's C types, hand-written.
 //! - [`exports`]: the 25 common and 9 co-simulation functions, each one line into [`guard`].
-//! - [`guard`]: null check, state mask (the Reference FMUs' table), `catch_unwind`, status
+//! - [`guard`]: handle check, state mask (the Reference FMUs' table), `catch_unwind`, status
 //!   mapping, poisoning, logging through the importer's logger.
+//! - [`handles`]: the one process-wide table behind `fmi2Component` and `fmi2FMUstate`
+//!   (generational handles: nothing the host passes is dereferenced before it is known live);
+//!   [`panics`]: the panic hook that sends a panic's message to the instance's logger.
 //! - [`mod@unit`]: what an instance is — the [`unit::Unit`] trait the exports dispatch to, and the
 //!   models a binary serves; [`common`]: what every unit shares (states, log, identity,
 //!   argument checks, the FMU-state envelope).
@@ -29,7 +32,9 @@ pub mod description;
 pub mod exports;
 pub mod ffi;
 pub mod guard;
+pub mod handles;
 pub mod instance;
+pub mod panics;
 pub mod status;
 pub mod unit;
 

@@ -34,7 +34,7 @@ pub fn foreign_state() -> Fmi2Error {
 /// One FMU instance as the exports see it: every FMI 2.0 call that takes an instance.
 /// Arguments are Rust values (the guard and the exports convert the C ones); a rejected call
 /// returns `Err` and leaves the instance as it was.
-pub trait Unit {
+pub trait Unit: Send {
     /// Identity and log.
     fn core(&self) -> &Core;
     /// Identity and log, mutable.

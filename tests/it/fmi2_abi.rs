@@ -625,3 +625,232 @@ fn hoop_at_full_deployment_is_singular_at_rest_and_refuses_to_go_beyond() {
         fmi2_free_instance(c);
     }
 }
+
+/// A value that is not a live instance of this FMU, as a buggy host passes it.
+fn made_up_components(live: fmi2Component) -> Vec<(&'static str, fmi2Component)> {
+    let local = 0u64;
+    let word = live.addr();
+    vec![
+        ("NULL", null_mut()),
+        ("a small integer", std::ptr::without_provenance_mut(42)),
+        (
+            "a pointer to host memory",
+            (&raw const local).cast_mut().cast(),
+        ),
+        (
+            "a random value",
+            std::ptr::without_provenance_mut(0x9e37_79b9_7f4a_7c15),
+        ),
+        // (Not the index bits: the neighbouring slot may hold another test's live instance
+        // with the same generation, and a forged handle equal to a live one is that one.)
+        (
+            "a bit flipped (generation)",
+            std::ptr::without_provenance_mut(word ^ (1 << 44)),
+        ),
+        (
+            "a bit flipped (tag)",
+            std::ptr::without_provenance_mut(word ^ (1 << 50)),
+        ),
+    ]
+}
+
+#[test]
+fn issue_14_calls_after_free_double_free_and_made_up_instances_are_errors() {
+    let other = Fixture::new(true);
+    let log: Box<Captured> = Box::default();
+    let cb = callbacks(&log);
+    let t = table();
+    let c = instantiate(&Api::rlib(), &description::guid(&t), Some(&cb));
+    assert!(!c.is_null());
+    let v = vr(&t, "angle");
+    let mut x = [f64::NAN; 3];
+    // SAFETY: the arrays are valid; the handles are anything (that is the point).
+    unsafe {
+        assert_eq!(fmi2_setup_experiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        for (what, bad) in made_up_components(c) {
+            assert_eq!(fmi2_do_step(bad, 0.0, 0.01, 1), fmi2Error, "{what}");
+            assert_eq!(
+                fmi2_get_real(bad, &v, 1, x.as_mut_ptr()),
+                fmi2Error,
+                "{what}"
+            );
+            assert_eq!(fmi2_reset(bad), fmi2Error, "{what}");
+            fmi2_free_instance(bad);
+        }
+        assert_eq!(
+            fmi2_enter_initialization_mode(c),
+            fmi2OK,
+            "made-up handles changed nothing"
+        );
+        fmi2_free_instance(c);
+        let before = log.lock().unwrap().len();
+        for _ in 0..2 {
+            assert_eq!(fmi2_exit_initialization_mode(c), fmi2Error);
+            assert_eq!(fmi2_get_real(c, &v, 1, x.as_mut_ptr()), fmi2Error);
+            fmi2_free_instance(c);
+        }
+        assert_eq!(
+            log.lock().unwrap().len(),
+            before,
+            "the freed instance's logger is not called"
+        );
+        // A new instance may reuse the slot: the old handle still names nothing.
+        let d = instantiate(&Api::rlib(), &description::guid(&t), Some(&cb));
+        assert_ne!(d, c);
+        assert_eq!(fmi2_setup_experiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Error);
+        assert_eq!(fmi2_setup_experiment(d, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        fmi2_free_instance(d);
+    }
+    assert_eq!(x[0].to_bits(), f64::NAN.to_bits(), "nothing was written");
+    assert_eq!(
+        other.step(0.0, 0.01),
+        fmi2OK,
+        "the other instance is untouched"
+    );
+}
+
+#[test]
+fn issue_14_foreign_freed_and_made_up_fmu_states_are_errors_with_a_message() {
+    let a = Fixture::new(true);
+    let b = Fixture::new(true);
+    let expect_error = |f: &Fixture, s: fmi2Status, what: &str| {
+        assert_eq!(s, fmi2Error, "{what}");
+        let msg = f.last_error();
+        assert!(msg.contains(what), "{msg}");
+    };
+    let mut sa: fmi2FMUstate = null_mut();
+    let mut size = 0usize;
+    // SAFETY: every out pointer is valid; the FMU states are anything (that is the point).
+    unsafe {
+        assert_eq!(fmi2_get_fmu_state(a.c, &mut sa), fmi2OK);
+        assert_eq!(fmi2_set_fmu_state(a.c, sa), fmi2OK);
+        let s = fmi2_set_fmu_state(b.c, sa);
+        expect_error(&b, s, "belongs to another instance");
+        let s = fmi2_serialized_fmu_state_size(b.c, sa, &mut size);
+        expect_error(&b, s, "belongs to another instance");
+        let mut copy = sa;
+        let s = fmi2_free_fmu_state(b.c, &mut copy);
+        expect_error(&b, s, "belongs to another instance");
+        assert_eq!(copy, sa, "not cleared");
+        expect_error(&a, fmi2_set_fmu_state(a.c, null_mut()), "is NULL");
+        expect_error(&a, fmi2_set_fmu_state(a.c, a.c), "is an fmi2Component");
+        let s = fmi2_get_real(sa, &vr(&a.t, "angle"), 1, &mut 0.0);
+        expect_error(&a, s, "is an FMU state of this instance");
+        let local = 0u8;
+        let s = fmi2_set_fmu_state(a.c, (&raw const local).cast_mut().cast());
+        expect_error(&a, s, "not one of this FMU's");
+        let flipped = std::ptr::without_provenance_mut(sa.addr() ^ (1 << 44));
+        expect_error(&a, fmi2_set_fmu_state(a.c, flipped), "never handed out");
+        // A garbage *state on entry of fmi2GetFMUstate (an uninitialized host variable).
+        let mut garbage: fmi2FMUstate = std::ptr::without_provenance_mut(0xdead_beef);
+        let s = fmi2_get_fmu_state(a.c, &mut garbage);
+        expect_error(&a, s, "not one of this FMU's");
+        // Freed: once through FreeFMUstate, then a copy of the old value everywhere.
+        let old = sa;
+        assert_eq!(fmi2_free_fmu_state(a.c, &mut sa), fmi2OK);
+        assert!(sa.is_null());
+        expect_error(&a, fmi2_set_fmu_state(a.c, old), "was freed");
+        let mut again = old;
+        expect_error(&a, fmi2_free_fmu_state(a.c, &mut again), "was freed");
+        let s = fmi2_serialize_fmu_state(a.c, old, [0; 8].as_mut_ptr(), 8);
+        expect_error(&a, s, "was freed");
+        assert_eq!(fmi2_free_fmu_state(a.c, &mut sa), fmi2OK, "NULL: nothing");
+        assert_eq!(
+            fmi2_free_fmu_state(a.c, null_mut()),
+            fmi2OK,
+            "NULL: nothing"
+        );
+    }
+    // A state outlives nothing: freeing the instance frees its states.
+    let c = Fixture::new(true);
+    let mut sc: fmi2FMUstate = null_mut();
+    // SAFETY: as above.
+    unsafe {
+        assert_eq!(fmi2_get_fmu_state(c.c, &mut sc), fmi2OK);
+        drop(c);
+        let s = fmi2_set_fmu_state(a.c, sc);
+        expect_error(&a, s, "was freed");
+    }
+    assert_eq!(a.step(0.0, 0.01), fmi2OK);
+    assert_eq!(b.step(0.0, 0.01), fmi2OK);
+}
+
+/// The child half of the panic-hook test below: does nothing unless that test started this
+/// process with `SCREWFMU_PANIC_CHILD` (`logger` or `none`).
+#[cfg(feature = "panic-injection")]
+#[test]
+fn issue_14_panic_child() {
+    let Ok(mode) = std::env::var("SCREWFMU_PANIC_CHILD") else {
+        return;
+    };
+    let t = table();
+    let guid = CString::new(description::guid(&t)).unwrap();
+    let name = CString::new("panic-injection").unwrap();
+    let log: Box<Captured> = Box::default();
+    let cb = callbacks(&log);
+    let cbp = if mode == "logger" {
+        &raw const cb
+    } else {
+        null()
+    };
+    // SAFETY: valid arguments; the instance is freed once.
+    unsafe {
+        let c = fmi2_instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            null(),
+            cbp,
+            0,
+            0,
+        );
+        assert_eq!(fmi2_setup_experiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2_enter_initialization_mode(c), fmi2OK);
+        assert_eq!(fmi2_exit_initialization_mode(c), fmi2OK);
+        assert_eq!(fmi2_do_step(c, 0.0, 0.01, 1), fmi2Fatal);
+        fmi2_free_instance(c);
+    }
+    for (status, _, msg) in log.lock().unwrap().iter() {
+        println!("LOGGED {status}: {msg}");
+    }
+}
+
+#[cfg(feature = "panic-injection")]
+#[test]
+fn issue_14_a_panic_message_goes_to_the_logger_and_to_stderr_only_without_one() {
+    let run = |mode: &str| {
+        let out = std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["--exact", "fmi2_abi::issue_14_panic_child", "--nocapture"])
+            .args(["--test-threads", "1"])
+            .env("SCREWFMU_PANIC_CHILD", mode)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{out:?}");
+        let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
+        (text(&out.stdout), text(&out.stderr))
+    };
+    let (stdout, stderr) = run("logger");
+    // (The child's output follows the test's name on the same line.)
+    let logged: Vec<&str> = stdout.split("LOGGED ").skip(1).collect();
+    assert_eq!(logged.len(), 1, "{stdout}");
+    assert!(
+        logged[0].starts_with(&format!("{fmi2Fatal}: fmi2DoStep: internal error"))
+            && logged[0].contains("panic injected for testing (at src/fmi2/instance.rs:"),
+        "{}",
+        logged[0]
+    );
+    assert!(
+        !stderr.contains("panic") && !stdout.contains("panicked"),
+        "the message also went elsewhere: {stderr}"
+    );
+    let (stdout, stderr) = run("none");
+    assert!(!stdout.contains("LOGGED"), "{stdout}");
+    assert!(
+        stderr.contains("panic-injection: internal error (panic): panic injected for testing"),
+        "{stderr}"
+    );
+    assert!(
+        !stderr.contains("panicked at"),
+        "the default hook ran too: {stderr}"
+    );
+}

@@ -505,7 +505,7 @@ fn fmu_state_round_trips_bit_identically_and_rejects_foreign_or_corrupted_states
         // A mechanism's in-memory state given to the bus, and the bus's to the mechanism.
         let before = b.all_bits();
         assert_eq!(fmi2_set_fmu_state(b.c, ms), fmi2Error);
-        assert!(b.last_error().contains("belongs to another model"));
+        assert!(b.last_error().contains("belongs to another instance"));
         assert_eq!(b.all_bits(), before);
         assert_eq!(fmi2_set_fmu_state(mc, st2), fmi2Error);
         assert_eq!(
