@@ -494,7 +494,7 @@ criterion_group!(benches, bench, engine, torque, bus, call_cost);
 /// inputs, `fmi2DoStep`, get every Real output and `dof`).
 fn count_calls(n: u64, steps: bool) {
     let mech = MechanismKind::TripleSle.mechanism();
-    let (_lib, f, what) = load(mech.model_identifier);
+    let (_lib, f, what) = load(&mech.model_identifier);
     let table = VariableTable::new(mech);
     let guid = CString::new(description::guid(&table)).unwrap();
     let a = torque_instance(&f, &table, &guid, &[], None);
@@ -575,7 +575,7 @@ fn main() {
 /// time per call and thread: a global lock would show here).
 fn call_cost(c: &mut Criterion) {
     let mech = MechanismKind::TripleSle.mechanism();
-    let (_lib, f, what) = load(mech.model_identifier);
+    let (_lib, f, what) = load(&mech.model_identifier);
     eprintln!("fmi2_step calls: TripleSLE: using the {what}");
     let table = VariableTable::new(mech);
     let guid = CString::new(description::guid(&table)).unwrap();

@@ -10,8 +10,9 @@
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
 //!   attitude-coupling example `examples/attitude_coupling.py` (hoop on the spacecraft bus, both
 //!   drives) into `out/coupling/`.
-//! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv and
-//!   `pytest tests/python`.
+//! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the memory harness
+//!   `tests/memcheck.rs` under valgrind, the Python venv and `pytest tests/python` (with the
+//!   call-sequence fuzzer on every packaged FMU).
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
 
@@ -382,6 +383,61 @@ fn cli_deployments() -> Res<()> {
     Ok(())
 }
 
+/// The memory harness `tests/memcheck.rs` (the packaged FMUs through their C ABI: both drive
+/// modes, both mechanisms and the bus, FMU states, bad calls) under valgrind memcheck: any
+/// invalid read or write, use of uninitialized memory, or definite or indirect leak fails.
+fn memcheck() -> Res<()> {
+    if Command::new("valgrind").arg("--version").output().is_err() {
+        return Err(
+            "valgrind not found: it is on every machine kind of this project (Debian \
+                    package valgrind)"
+                .into(),
+        );
+    }
+    // The features of the workspace test run above, so nothing is rebuilt.
+    let out = cargo()
+        .args(["test", "-p", "screwfmu", "--features", "panic-injection"])
+        .args(["--test", "memcheck", "--no-run", "--message-format=json"])
+        .current_dir(root())
+        .output()
+        .map_err(|e| format!("cargo test --test memcheck --no-run: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "cargo test --test memcheck --no-run failed ({})",
+            out.status
+        ));
+    }
+    let json = String::from_utf8_lossy(&out.stdout);
+    let exe = json
+        .lines()
+        .filter(|l| l.contains("\"name\":\"memcheck\""))
+        .find_map(|l| {
+            let (_, rest) = l.split_once("\"executable\":\"")?;
+            rest.split_once('"').map(|(p, _)| PathBuf::from(p))
+        })
+        .ok_or("cargo did not report the memcheck harness's executable")?;
+    println!("xtask: valgrind memcheck of {}", exe.display());
+    let t0 = std::time::Instant::now();
+    run(
+        Command::new("valgrind")
+            .args([
+                "--tool=memcheck",
+                "--quiet",
+                "--leak-check=full",
+                "--show-leak-kinds=definite,indirect",
+                "--errors-for-leak-kinds=definite,indirect",
+                "--error-exitcode=1",
+            ])
+            .arg(&exe),
+        "valgrind memcheck of tests/memcheck.rs",
+    )?;
+    println!(
+        "xtask: valgrind memcheck clean ({:.0} s)",
+        t0.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
 fn run_tests() -> Res<()> {
     run(
         cargo().args(["fmt", "--all", "--check"]),
@@ -408,6 +464,7 @@ fn run_tests() -> Res<()> {
         ]),
         "cargo test --workspace",
     )?;
+    memcheck()?;
     let py = venv_python()?;
     run(
         Command::new(py).args(["-m", "pytest", "tests/python", "-q"]),

@@ -153,12 +153,12 @@ exports! {
         // SAFETY: each string is NULL or NUL-terminated, `functions` NULL or valid (FMI contract).
         let args = unsafe { (string(instance_name), string(fmu_guid), string(resource_location), functions.as_ref().copied()) };
         let logger = args.3.and_then(|f| f.logger);
-        let scope = Scope::new(logger.is_some(), args.0.as_deref().unwrap_or_default());
-        match scope.run(|| instantiate(args.0.clone(), fmu_type, args.1, args.2, args.3, logging_on != fmi2False)) {
+        let name = CString::new(args.0.clone().unwrap_or_default().replace('\0', "")).unwrap_or_default();
+        let scope = Scope::new(logger.is_some(), &name);
+        match scope.run(|| instantiate(args.0, fmu_type, args.1, args.2, args.3, logging_on != fmi2False)) {
             Ok(c) => c,
             Err(what) => {
                 let env = args.3.map_or(std::ptr::null_mut(), |f| f.componentEnvironment);
-                let name = CString::new(args.0.unwrap_or_default().replace('\0', "")).unwrap_or_default();
                 send(logger, env, &name, Category::Fatal, &format!("fmi2Instantiate: internal error (panic: {what})"));
                 std::ptr::null_mut()
             }

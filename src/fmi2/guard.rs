@@ -383,7 +383,7 @@ where
         comp.inst.push_log(Category::Error, msg);
         return fmi2Error;
     }
-    let scope = Scope::new(comp.logger.is_some(), comp.inst.name());
+    let scope = Scope::new(comp.logger.is_some(), &comp.name_c);
     let mut inst = Inst {
         unit: comp.inst.as_mut(),
         me,
@@ -474,7 +474,8 @@ pub fn free_instance(c: fmi2Component) {
             states.push(l.take());
         }
     }
-    let scope = Scope::new(comp.logger.is_some(), comp.inst.name());
+    let name = comp.name_c.clone();
+    let scope = Scope::new(comp.logger.is_some(), &name);
     if let Err(what) = scope.run(move || drop(states)) {
         comp.inst.push_log(
             Category::Fatal,
@@ -482,7 +483,7 @@ pub fn free_instance(c: fmi2Component) {
         );
     }
     let outbox = comp.outbox();
-    let (logger, env, name) = (comp.logger, comp.env, comp.name_c.clone());
+    let (logger, env) = (comp.logger, comp.env);
     let dropped = scope.run(move || drop(comp));
     if let Some(o) = outbox {
         o.send();

@@ -16,24 +16,25 @@
 //! to the call's own stack frame, cleared when the call returns, also by unwinding).
 
 use std::cell::Cell;
+use std::ffi::CStr;
 use std::io::Write as _;
 use std::panic::{AssertUnwindSafe, PanicHookInfo, catch_unwind};
-use std::sync::Once;
+use std::sync::{Once, OnceLock};
 
 /// One FMI call in progress on this thread.
-pub struct Scope {
+pub struct Scope<'a> {
     logger_known: bool,
-    name: String,
+    name: &'a CStr,
     message: Cell<Option<String>>,
 }
 
 thread_local! {
     /// The scope of the call in progress on this thread, if any.
-    static CURRENT: Cell<*const Scope> = const { Cell::new(std::ptr::null()) };
+    static CURRENT: Cell<*const Scope<'static>> = const { Cell::new(std::ptr::null()) };
 }
 
 /// Restores the previous scope on drop (also when a panic unwinds through it).
-struct Restore(*const Scope);
+struct Restore(*const Scope<'static>);
 
 impl Drop for Restore {
     fn drop(&mut self) {
@@ -41,13 +42,13 @@ impl Drop for Restore {
     }
 }
 
-impl Scope {
+impl<'a> Scope<'a> {
     /// A scope for a call on the instance `name`, whose host gave (`logger_known`) a logger.
-    pub fn new(logger_known: bool, name: &str) -> Self {
+    pub fn new(logger_known: bool, name: &'a CStr) -> Self {
         install();
         Self {
             logger_known,
-            name: name.to_string(),
+            name,
             message: Cell::new(None),
         }
     }
@@ -55,7 +56,9 @@ impl Scope {
     /// Runs `f` with this scope current and catches a panic; `Err` holds the panic's message
     /// (with its location when the hook saw it).
     pub fn run<R>(&self, f: impl FnOnce() -> R) -> Result<R, String> {
-        let previous = CURRENT.with(|c| c.replace(self));
+        // The lifetime is erased: the pointer never outlives this call (see `install`).
+        let me: *const Scope<'_> = self;
+        let previous = CURRENT.with(|c| c.replace(me.cast()));
         let restore = Restore(previous);
         let r = catch_unwind(AssertUnwindSafe(f));
         drop(restore);
@@ -84,15 +87,25 @@ fn describe(info: &PanicHookInfo<'_>) -> String {
     }
 }
 
-/// Installs the hook (idempotent).
+type Hook = Box<dyn Fn(&PanicHookInfo<'_>) + Sync + Send + 'static>;
+
+/// The hook this library's hook replaced (std's default one in the FMU binary).
+static PREVIOUS: OnceLock<Hook> = OnceLock::new();
+
+/// Installs the hook (idempotent). The hook captures nothing, so its box allocates nothing,
+/// and std's default hook is a zero-sized box too: nothing is left behind when a host
+/// unloads the library.
 fn install() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
+        let _ = PREVIOUS.set(std::panic::take_hook());
+        std::panic::set_hook(Box::new(|info| {
             let scope = CURRENT.with(Cell::get);
             if scope.is_null() {
-                return previous(info);
+                if let Some(previous) = PREVIOUS.get() {
+                    previous(info);
+                }
+                return;
             }
             // SAFETY: a non-null CURRENT points to the `Scope` of a call in progress on this
             // thread: `Scope::run` sets it from `&self` and resets it before returning (also
@@ -107,7 +120,7 @@ fn install() {
                 let _ = writeln!(
                     std::io::stderr(),
                     "{}: internal error (panic): {msg}",
-                    scope.name
+                    scope.name.to_string_lossy()
                 );
                 scope.message.set(Some(msg));
             }

@@ -541,12 +541,13 @@ class Runner:
         enc = lambda s: None if s is None else s.encode()
         h = self.call(fmu, "fmi2Instantiate", enc(name), kind, enc(g), enc(res), C.byref(cb), 0, logging_on)
         ok = h is not None
-        expected = guid == "ok" and kind == 1
-        if expected and not ok:
-            raise Violation("fmi2Instantiate of the FMU's own GUID returned NULL")
-        if ok and not (guid == "ok" or (guid == "other" and len(self.fmus) > 1 and False)) :
-            if not expected:
-                raise Violation(f"fmi2Instantiate accepted guid={guid} fmuType={kind}")
+        if guid == "ok" and kind == 1 and resource == "ok" and not ok:
+            raise Violation("fmi2Instantiate of the FMU's own GUID and resources returned NULL")
+        # Without its resources a binary may serve any model it has built in (FMI allows a
+        # NULL resource location): another FMU's GUID is then legal; nothing else is.
+        allowed = kind == 1 and (guid == "ok" or (guid == "other" and resource != "ok"))
+        if ok and not allowed:
+            raise Violation(f"fmi2Instantiate accepted guid={guid} fmuType={kind} resources={resource}")
         self.inst.append([fi, h, 0.0, ok, logger])
 
     def op_take(self, kind, k):
