@@ -1,8 +1,10 @@
 //! The integration tests, one binary.
 
+mod assembly_builtins;
 mod base;
 mod bus;
 mod cli;
+mod closure;
 mod double_hoop;
 mod double_hoop_forward;
 mod fmi2_abi;
@@ -21,3 +23,4 @@ mod mobility_cases;
 mod screw_props;
 mod sle3_kinematics;
 mod strategies;
+mod view;
