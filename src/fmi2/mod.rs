@@ -10,7 +10,8 @@
 //! - [`mod@unit`]: what an instance is — the [`unit::Unit`] trait the exports dispatch to, and the
 //!   models a binary serves; [`common`]: what every unit shares (states, log, identity,
 //!   argument checks, the FMU-state envelope).
-//! - [`instance`]: the safe state machine of a mechanism; [`bus_instance`]: of the spacecraft
+//! - [`instance`]: the safe state machine of a mechanism ([`stepping`]: its motion-driven step
+//!   rule); [`bus_instance`]: of the spacecraft
 //!   bus; [`status`]: results and their `fmi2Status`.
 //! - [`description`]: `modelDescription.xml` rendered from a variable table of
 //!   [`crate::variables`] (pure).
@@ -36,4 +37,5 @@ pub mod handles;
 pub mod instance;
 pub mod panics;
 pub mod status;
+pub mod stepping;
 pub mod unit;
