@@ -4,19 +4,26 @@
 //!   choosing by the `resources/model.toml` of the FMU it sits in) and zips it deterministically
 //!   into each FMU with its `modelDescription.xml` (rendered from the rlib: the same string as the
 //!   committed file), `resources/model.toml`, `documentation/index.html` (with the 3D view) and
-//!   `model.png`, into
-//!   `target/fmu/<modelIdentifier>.fmu`.
+//!   `model.png`, into `target/fmu/<modelIdentifier>.fmu`; the binary without its debug info,
+//!   which stays in `target/fmu/debug/` (module `strip`).
 //! - `cargo xtask run`: the README's main job: the FMUs, the CLI's default deployments into
 //!   `out/`, each FMU's default experiment through fmpy into `out/fmu/` (CSV and SVG plots), and
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
 //!   attitude-coupling example `examples/attitude_coupling.py` (hoop on the spacecraft bus, both
-//!   drives) into `out/coupling/`; each FMU's page with its 3D view goes to `out/view/`.
-//! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv,
-//!   Debian's Chromium when missing (the browser test) and `pytest tests/python`.
+//!   drives) into `out/coupling/`; each FMU's page with its 3D view goes to `out/view/`; and a
+//!   small design sweep on Dask (`examples/sweep.py`) into `out/sweep/`.
+//! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the memory harness
+//!   `tests/memcheck.rs` under valgrind, the Python venv, Debian's Chromium when missing (the
+//!   browser test) and `pytest tests/python` (with the call-sequence fuzzer on every packaged
+//!   FMU), and the second importer's tests (`tests/fmi-crate`, the `fmi` crate; libclang-dev
+//!   installed when missing).
+//! - `cargo xtask fmi-crate`: those last tests alone (after `cargo xtask fmu`).
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
 
 mod doc;
+mod extras;
+mod strip;
 
 use screwfmu::fmi2::unit::{Served, Table};
 use screwfmu::sim::{DEFAULT_HOOP_SIDES, Mechanism, MechanismKind};
@@ -39,7 +46,8 @@ fn main() -> ExitCode {
         Some("fmu") => parse_fmu_options(&args[1..]).and_then(|o| build_fmus(&o).map(|_| ())),
         Some("run") => run_main_job(),
         Some("test") => run_tests(),
-        _ => Err("usage: cargo xtask fmu [--hoop-n N] | run | test".into()),
+        Some("fmi-crate") => extras::fmi_crate_tests(),
+        _ => Err("usage: cargo xtask fmu [--hoop-n N] | run | test | fmi-crate".into()),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
@@ -130,7 +138,14 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
     let out_dir = root().join("target/fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let so = build_binary()?;
-    let binary = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+    let stripped = strip::strip_binary(&so)?;
+    let binary = std::fs::read(&stripped.binary)
+        .map_err(|e| format!("{}: {e}", stripped.binary.display()))?;
+    println!(
+        "xtask: the FMU binary without debug info: {} bytes (debug info in {})",
+        binary.len(),
+        stripped.debug.display()
+    );
     let mut fmus = Vec::new();
     for served in units(o) {
         let model_file = served.model_file();
@@ -317,6 +332,7 @@ fn run_main_job() -> Res<()> {
             &format!("examples/attitude_coupling.py --drive {drive} (hoop on the spacecraft bus)"),
         )?;
     }
+    extras::small_sweep(&py)?;
     println!("xtask: main job done: FMUs in target/fmu/, results in out/");
     Ok(())
 }
@@ -438,6 +454,61 @@ fn cli_deployments() -> Res<()> {
     Ok(())
 }
 
+/// The memory harness `tests/memcheck.rs` (the packaged FMUs through their C ABI: both drive
+/// modes, both mechanisms and the bus, FMU states, bad calls) under valgrind memcheck: any
+/// invalid read or write, use of uninitialized memory, or definite or indirect leak fails.
+fn memcheck() -> Res<()> {
+    if Command::new("valgrind").arg("--version").output().is_err() {
+        return Err(
+            "valgrind not found: it is on every machine kind of this project (Debian \
+                    package valgrind)"
+                .into(),
+        );
+    }
+    // The features of the workspace test run above, so nothing is rebuilt.
+    let out = cargo()
+        .args(["test", "-p", "screwfmu", "--features", "panic-injection"])
+        .args(["--test", "memcheck", "--no-run", "--message-format=json"])
+        .current_dir(root())
+        .output()
+        .map_err(|e| format!("cargo test --test memcheck --no-run: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "cargo test --test memcheck --no-run failed ({})",
+            out.status
+        ));
+    }
+    let json = String::from_utf8_lossy(&out.stdout);
+    let exe = json
+        .lines()
+        .filter(|l| l.contains("\"name\":\"memcheck\""))
+        .find_map(|l| {
+            let (_, rest) = l.split_once("\"executable\":\"")?;
+            rest.split_once('"').map(|(p, _)| PathBuf::from(p))
+        })
+        .ok_or("cargo did not report the memcheck harness's executable")?;
+    println!("xtask: valgrind memcheck of {}", exe.display());
+    let t0 = std::time::Instant::now();
+    run(
+        Command::new("valgrind")
+            .args([
+                "--tool=memcheck",
+                "--quiet",
+                "--leak-check=full",
+                "--show-leak-kinds=definite,indirect",
+                "--errors-for-leak-kinds=definite,indirect",
+                "--error-exitcode=1",
+            ])
+            .arg(&exe),
+        "valgrind memcheck of tests/memcheck.rs",
+    )?;
+    println!(
+        "xtask: valgrind memcheck clean ({:.0} s)",
+        t0.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
 fn run_tests() -> Res<()> {
     run(
         cargo().args(["fmt", "--all", "--check"]),
@@ -464,12 +535,14 @@ fn run_tests() -> Res<()> {
         ]),
         "cargo test --workspace",
     )?;
+    memcheck()?;
     let py = venv_python()?;
     ensure_chromium()?;
     run(
         Command::new(py).args(["-m", "pytest", "tests/python", "-q"]),
         "pytest tests/python",
     )?;
+    extras::fmi_crate_tests()?;
     println!("xtask: all tests passed");
     Ok(())
 }
