@@ -11,6 +11,7 @@ use screwfmu::dynamics::{self, base};
 use screwfmu::kinematics::{self, GeneralPath, Solver};
 use screwfmu::mechanisms::assembly::{self, Assembly};
 use screwfmu::mechanisms::double_hoop::{self as dh, DoubleHoopParams, Part};
+use screwfmu::mechanisms::file;
 use screwfmu::mechanisms::sle3;
 use screwfmu::model::{Data, Model};
 use screwfmu::screw::Twist;
@@ -226,6 +227,38 @@ fn hoop_from_its_assembly_gives_the_check_values() {
     assert!(close(q.to_degrees(), 19.81126615, SPEC_DIGITS), "theta {q}");
     assert!(close(t, 0.2992188985, SPEC_DIGITS), "torque {t}");
     assert!(close(k, 0.04602580522, SPEC_DIGITS), "kinetic {k}");
+}
+
+/// SPEC §5: the built-ins written by `describe` (the committed example files, which the
+/// mechanism-file tests keep equal to what `describe` writes now), read and run from the files.
+#[test]
+fn the_check_values_from_the_example_files() {
+    let load = |name: &str| {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("examples/mechanisms")
+            .join(name);
+        let text = std::fs::read_to_string(&path).unwrap();
+        let f = file::parse(&text, name).unwrap_or_else(|e| panic!("{e}"));
+        f.build_for_motion().unwrap_or_else(|e| panic!("{e}"))
+    };
+    let sle = load("sle3.toml");
+    let mut d = Data::new(&sle);
+    let (q, qd, qdd) = sle3::default_scenario(1.0);
+    kinematics::update(&sle, &mut d, q).unwrap();
+    let t = dynamics::inverse_dynamics(&sle, &d, qd, qdd);
+    let k = dynamics::kinetic_energy(&sle, &d, qd);
+    assert!(close(t, -22.90293045, SPEC_DIGITS), "torque {t}");
+    assert!(close(k, 8.225255781, SPEC_DIGITS), "kinetic {k}");
+    assert_eq!(figures(&sle, q), (12, 15, 4, 14, 1, -9));
+    let hoop = load("hoop12.toml");
+    let mut d = Data::new(&hoop);
+    let (q, qd, qdd) = dh::default_scenario(30.0);
+    kinematics::update(&hoop, &mut d, q).unwrap();
+    let t = dynamics::inverse_dynamics(&hoop, &d, qd, qdd);
+    let k = dynamics::kinetic_energy(&hoop, &d, qd);
+    assert!(close(t, 0.2992188985, SPEC_DIGITS), "torque {t}");
+    assert!(close(k, 0.04602580522, SPEC_DIGITS), "kinetic {k}");
+    assert_eq!(figures(&hoop, q), (216, 324, 109, 323, 1, -330));
 }
 
 /// (bodies, joints, loops, rank, DOF, Grübler–Kutzbach) of the assembly's model at `q`.

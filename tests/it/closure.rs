@@ -3,15 +3,17 @@
 //! differences and power balance; its failures (a singular configuration in the way, a
 //! four-bar's toggle, DOF 2), determinism, limits, and no panic on random assemblies.
 //!
-//! The two mechanisms are built here the way `examples/mechanisms/generate.py` writes
-//! `bennett.toml` and `lazy_tongs4.toml` (same parameters and numbering).
+//! The two mechanisms are the example files `examples/mechanisms/bennett.toml` and
+//! `lazy_tongs4.toml` (written by `examples/mechanisms/generate.py`), read by
+//! `mechanisms::file`; the closed-form relations below use the generator's parameters.
 
-use nalgebra::{Isometry3, Matrix3, Point3, Unit, Vector3};
+use nalgebra::{Matrix3, Point3, Unit, Vector3};
 use proptest::prelude::*;
 use screwfmu::dynamics;
 use screwfmu::graph::{BodyId, JointId};
 use screwfmu::kinematics::{self, KinematicsError, closure};
 use screwfmu::mechanisms::assembly::{self, Assembly, AssemblyBody, AssemblyJoint};
+use screwfmu::mechanisms::file::{self, MechanismFile};
 use screwfmu::mechanisms::sle3;
 use screwfmu::model::{ClosureError, Data, Model};
 
@@ -58,7 +60,6 @@ fn joint(
 // ---------------------------------------------------------------------------------------------
 // Bennett's linkage (generate.py bennett: a = 1, α = 0.5, β = 1.1, 0.5 kg/m, θ1 = 0.7 in (0.2, 2.9))
 
-const BENNETT_A: f64 = 1.0;
 const BENNETT_ALPHA: f64 = 0.5;
 const BENNETT_BETA: f64 = 1.1;
 
@@ -69,71 +70,26 @@ fn bennett_theta2(theta1: f64) -> f64 {
     2.0 * (k / (theta1 / 2.0).tan()).atan()
 }
 
-/// Standard Denavit–Hartenberg `Rot_z(θ) Trans_x(a) Rot_x(α)`.
-fn dh(theta: f64, a: f64, alpha: f64) -> Isometry3<f64> {
-    Isometry3::rotation(Vector3::z() * theta)
-        * Isometry3::translation(a, 0.0, 0.0)
-        * Isometry3::rotation(Vector3::x() * alpha)
+/// An example mechanism file, read and built.
+fn example(name: &str) -> (MechanismFile, Model) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples/mechanisms")
+        .join(name);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let f = file::parse(&text, &path.display().to_string()).unwrap_or_else(|e| panic!("{e}"));
+    let m = f.build_for_motion().unwrap_or_else(|e| panic!("{e}"));
+    (f, m)
 }
 
-fn bennett() -> Assembly {
-    let (a, alpha, beta) = (BENNETT_A, BENNETT_ALPHA, BENNETT_BETA);
-    let b = a * beta.sin() / alpha.sin();
-    let t1 = 0.7;
-    let t2 = bennett_theta2(t1);
-    let links = [
-        (t1, a, alpha),
-        (t2, b, beta),
-        (-t1, a, alpha),
-        (-t2, b, beta),
-    ];
-    let mut frames = vec![Isometry3::identity()];
-    for &(th, len, tw) in &links {
-        let next = frames.last().unwrap() * dh(th, len, tw);
-        frames.push(next);
-    }
-    let names = ["ground", "crank", "coupler", "rocker"];
-    let mut bodies = vec![ground("ground")];
-    for k in 1..4 {
-        let (p0, p1) = (
-            frames[k - 1].translation.vector,
-            frames[k].translation.vector,
-        );
-        let d = p1 - p0;
-        let length = d.norm();
-        let mass = 0.5 * length;
-        bodies.push(body(
-            names[k],
-            mass,
-            Point3::from((p0 + p1) / 2.0),
-            rod_inertia(mass, length, &(d / length)),
-        ));
-    }
-    let joints = ["A", "B", "C", "D"]
-        .iter()
-        .enumerate()
-        .map(|(k, name)| {
-            let f = &frames[k];
-            joint(
-                name,
-                k as u32,
-                ((k + 1) % 4) as u32,
-                Point3::from(f.translation.vector),
-                f.rotation * Vector3::z(),
-            )
-        })
-        .collect();
-    Assembly {
-        name: "Bennett".into(),
-        bodies,
-        joints,
-        fixed: BodyId(0),
-        drive: JointId(0),
-        drive_angle: t1,
-        min: 0.2,
-        max: 2.9,
-        gravity: Vector3::new(0.0, 0.0, -9.8),
-    }
+/// `bennett.toml`: generate.py's defaults (a = 1, α = 0.5, β = 1.1, 0.5 kg/m), crank angle
+/// 0.7 rad in (0.2, 2.9), scenario to 2.2 rad in 5 s.
+fn bennett() -> (MechanismFile, Model) {
+    let (f, m) = example("bennett.toml");
+    let a = f.assembly();
+    assert_eq!((a.drive_angle, a.min, a.max), (0.7, 0.2, 2.9));
+    assert_eq!((f.scenario().to, f.scenario().duration), (2.2, 5.0));
+    assert_eq!(m.joints[0].name, "A");
+    (f, m)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -141,70 +97,22 @@ fn bennett() -> Assembly {
 
 const TONGS_L: f64 = 0.5;
 const TONGS_SLES: usize = 4;
-const TONGS_Q0: f64 = std::f64::consts::FRAC_PI_6;
+/// The drive angle the tongs are assembled at: 30°, as generate.py writes it
+/// (`math.radians(30)`, one ulp below `π/6`).
+const TONGS_Q0: f64 = 30.0 * (std::f64::consts::PI / 180.0);
 
-fn lazy_tongs() -> Assembly {
-    let (n, l, m) = (TONGS_SLES, TONGS_L, 0.5);
-    let psi = TONGS_Q0 / 2.0;
-    let (c, s) = (psi.cos(), psi.sin());
-    let (da, db) = (Vector3::new(c, 0.0, s), Vector3::new(-c, 0.0, s));
-    let y = Vector3::y();
-    let mut bodies = Vec::new();
-    for i in 1..=n {
-        let centre = Point3::new(0.0, 0.0, (i - 1) as f64 * 2.0 * l * s);
-        for (bar, d) in [("a", da), ("b", db)] {
-            if i == 1 && bar == "a" {
-                bodies.push(ground("a1"));
-            } else {
-                bodies.push(body(
-                    &format!("{bar}{i}"),
-                    m,
-                    centre,
-                    rod_inertia(m, 2.0 * l, &d),
-                ));
-            }
-        }
-    }
-    let a = |i: usize| (2 * (i - 1)) as u32;
-    let b = |i: usize| (2 * (i - 1) + 1) as u32;
-    let mut joints = Vec::new();
-    for i in 1..=n {
-        let z = (i - 1) as f64 * 2.0 * l * s;
-        joints.push(joint(
-            &format!("P{i}"),
-            a(i),
-            b(i),
-            Point3::new(0.0, 0.0, z),
-            y,
-        ));
-        if i < n {
-            joints.push(joint(
-                &format!("R{i}"),
-                a(i),
-                b(i + 1),
-                Point3::new(l * c, 0.0, z + l * s),
-                y,
-            ));
-            joints.push(joint(
-                &format!("L{i}"),
-                b(i),
-                a(i + 1),
-                Point3::new(-l * c, 0.0, z + l * s),
-                y,
-            ));
-        }
-    }
-    Assembly {
-        name: "LazyTongs4".into(),
-        bodies,
-        joints,
-        fixed: BodyId(0),
-        drive: JointId(0),
-        drive_angle: TONGS_Q0,
-        min: 0.0,
-        max: std::f64::consts::PI,
-        gravity: Vector3::new(0.0, 0.0, -9.8),
-    }
+/// `lazy_tongs4.toml`: generate.py's defaults (4 SLEs, bars 1 m, 0.5 kg, a1 fixed, drive P1),
+/// assembled at 30° in (0, π), scenario to 150° in 10 s.
+fn lazy_tongs() -> (MechanismFile, Model) {
+    let (f, m) = example("lazy_tongs4.toml");
+    let a = f.assembly();
+    assert_eq!(
+        (a.drive_angle, a.min, a.max),
+        (TONGS_Q0, 0.0, std::f64::consts::PI)
+    );
+    assert_eq!(m.bodies[0].name, "a1");
+    assert_eq!(m.joints[m.drive.index()].name, "P1");
+    (f, m)
 }
 
 /// The lazy tongs' pivots in closed form: `P_{i+1} = i · 2l sin(q/2) · e(φ)`, with `e(φ)` the
@@ -213,17 +121,6 @@ fn lazy_tongs() -> Assembly {
 fn tongs_pivot(i: usize, q: f64) -> Vector3<f64> {
     let phi = TONGS_Q0 / 2.0 + std::f64::consts::FRAC_PI_2 - q / 2.0;
     Vector3::new(phi.cos(), 0.0, phi.sin()) * ((i - 1) as f64 * 2.0 * TONGS_L * (q / 2.0).sin())
-}
-
-/// A cycloidal rest-to-rest motion from `q0` to `q1` in `big_t` s: `(q, q̇, q̈)` at `t`.
-fn cycloidal(q0: f64, q1: f64, big_t: f64, t: f64) -> (f64, f64, f64) {
-    let w = 2.0 * std::f64::consts::PI / big_t;
-    let d = q1 - q0;
-    (
-        q0 + d * (t / big_t - (w * t).sin() / (2.0 * std::f64::consts::PI)),
-        d / big_t * (1.0 - (w * t).cos()),
-        d / big_t * w * (w * t).sin(),
-    )
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -349,8 +246,7 @@ fn mobility_figures(m: &Model, q: f64) -> (usize, usize, usize, usize, usize) {
 
 #[test]
 fn bennett_follows_its_closed_form_input_output_relation() {
-    let a = bennett();
-    let m = assembly::build(&a).unwrap();
+    let (_, m) = bennett();
     assert_eq!(mobility_figures(&m, 0.7), (4, 4, 1, 3, 1));
     let mut d = Data::new(&m);
     let t2_0 = bennett_theta2(0.7);
@@ -382,9 +278,10 @@ fn bennett_follows_its_closed_form_input_output_relation() {
 
 #[test]
 fn bennett_finite_differences_and_power_balance() {
-    let m = assembly::build(&bennett()).unwrap();
+    let (f, m) = bennett();
     finite_differences(&m, &[0.3, 0.7, 1.5, 2.5, 2.85]);
-    power_balance(&m, |t| cycloidal(0.7, 2.2, 5.0, t), 5.0);
+    let s = *f.scenario();
+    power_balance(&m, |t| file::cycloid(0.7, s.to, s.duration, t), s.duration);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -392,7 +289,7 @@ fn bennett_finite_differences_and_power_balance() {
 
 #[test]
 fn lazy_tongs_pivots_follow_the_closed_form() {
-    let m = assembly::build(&lazy_tongs()).unwrap();
+    let (_, m) = lazy_tongs();
     assert_eq!(mobility_figures(&m, TONGS_Q0), (8, 10, 3, 9, 1));
     assert_eq!(mobility_figures(&m, 2.0), (8, 10, 3, 9, 1));
     let pivots: Vec<usize> = (1..=TONGS_SLES)
@@ -418,10 +315,15 @@ fn lazy_tongs_pivots_follow_the_closed_form() {
 
 #[test]
 fn lazy_tongs_finite_differences_and_power_balance() {
-    let m = assembly::build(&lazy_tongs()).unwrap();
+    let (f, m) = lazy_tongs();
     finite_differences(&m, &[0.2, TONGS_Q0, 1.3, 2.4, 2.9]);
-    let (q1, big_t) = (150f64.to_radians(), 10.0);
-    power_balance(&m, |t| cycloidal(TONGS_Q0, q1, big_t, t), big_t);
+    let s = *f.scenario();
+    assert!((s.to - 150f64.to_radians()).abs() < 1e-15 && s.duration == 10.0);
+    power_balance(
+        &m,
+        |t| file::cycloid(TONGS_Q0, s.to, s.duration, t),
+        s.duration,
+    );
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -646,16 +548,8 @@ fn placement_is_deterministic_whatever_the_history() {
     let mut far = Assembly::from_model(&sle, &d, 0.0, 2.0);
     far.name = "far".into();
     let cases = [
-        (
-            assembly::build(&bennett()).unwrap(),
-            assembly::build(&bennett()).unwrap(),
-            vec![0.33, 1.234567, 2.8],
-        ),
-        (
-            assembly::build(&lazy_tongs()).unwrap(),
-            assembly::build(&lazy_tongs()).unwrap(),
-            vec![0.05, 1.0, 3.0],
-        ),
+        (bennett().1, bennett().1, vec![0.33, 1.234567, 2.8]),
+        (lazy_tongs().1, lazy_tongs().1, vec![0.05, 1.0, 3.0]),
         (
             assembly::build(&far).unwrap(),
             assembly::build(&far).unwrap(),
@@ -697,27 +591,28 @@ fn placement_is_deterministic_whatever_the_history() {
 
 #[test]
 fn assemblies_beyond_the_size_limits_are_refused() {
-    let mut a = lazy_tongs();
+    let tongs = || lazy_tongs().0.assembly().clone();
+    let mut a = tongs();
     let extra = a.bodies[1].clone();
     a.bodies.resize(assembly::MAX_BODIES + 1, extra);
     assert!(assembly::build(&a).is_err());
-    let mut a = lazy_tongs();
+    let mut a = tongs();
     let extra = a.joints[1].clone();
     a.joints.resize(assembly::MAX_JOINTS + 1, extra);
     assert!(assembly::build(&a).is_err());
-    let mut a = lazy_tongs();
+    let mut a = tongs();
     a.drive_angle = 4.0;
     assert!(assembly::build(&a).is_err());
-    let mut a = lazy_tongs();
+    let mut a = tongs();
     a.bodies[2].com.x = f64::NAN;
     assert!(assembly::build(&a).is_err());
-    let mut a = lazy_tongs();
+    let mut a = tongs();
     a.joints[3].axis = Unit::new_unchecked(Vector3::zeros());
     assert!(assembly::build(&a).is_err());
-    let mut a = lazy_tongs();
+    let mut a = tongs();
     a.drive = JointId(99);
     assert!(assembly::build(&a).is_err());
-    let mut a = lazy_tongs();
+    let mut a = tongs();
     a.fixed = BodyId(99);
     assert!(assembly::build(&a).is_err());
 }
