@@ -84,16 +84,16 @@ impl Spans {
 /// Parses and converts; the value checks are left to the caller.
 pub(super) fn read(text: &str, origin: &str) -> Result<(MechanismFile, Spans), FileError> {
     let at = |offset: usize| Location::at(origin, text, offset);
-    // Syntax first, so that a TOML error is reported as such.
-    if let Err(e) = toml::from_str::<toml::Table>(text) {
-        return Err(FileError::Syntax {
-            at: e
-                .span()
-                .map_or_else(|| Location::file(origin), |s| at(s.start)),
-            message: one_line(e.message()),
-        });
-    }
     let raw: RawFile = toml::from_str(text).map_err(|e| {
+        // NOTE: parsed again only on failure, to tell a TOML error from a schema one.
+        if let Err(syntax) = toml::from_str::<toml::Table>(text) {
+            return FileError::Syntax {
+                at: syntax
+                    .span()
+                    .map_or_else(|| Location::file(origin), |s| at(s.start)),
+                message: one_line(syntax.message()),
+            };
+        }
         let offset = e.span().map(|s| s.start);
         let key = offset.and_then(|o| key_before(text, o));
         FileError::Schema {

@@ -6,7 +6,6 @@
 //! `nan` (a [`MechanismFile`] has none). Names are `[A-Za-z_][A-Za-z0-9_]*` and need no escapes.
 
 use super::MechanismFile;
-use crate::graph::{Joint, Topology};
 use std::fmt::Write as _;
 
 /// Width at which the opening comment's lists wrap.
@@ -152,27 +151,36 @@ fn list<'a>(xs: impl Iterator<Item = &'a f64>) -> String {
     format!("[{}]", v.join(", "))
 }
 
-/// The names of the joints left out of the spanning tree, in file order.
+/// The names of the joints left out of the spanning tree, in file order: the cut joints of
+/// [`crate::graph::Topology`] (breadth-first from the fixed body, each body's joints in file
+/// order), found without its loops, whose paths cost `O(loops · depth)`.
 fn cut_joints(file: &MechanismFile) -> Vec<String> {
     let a = &file.assembly;
-    let names: Vec<String> = a.bodies.iter().map(|b| b.name.clone()).collect();
-    let joints: Vec<Joint> = a
-        .joints
-        .iter()
-        .map(|j| Joint {
-            name: j.name.clone(),
-            parent: j.parent,
-            child: j.child,
-        })
-        .collect();
-    match Topology::new(&names, &joints, a.fixed) {
-        Ok(t) => t
-            .loops
-            .iter()
-            .map(|l| a.joints[l.cut.index()].name.clone())
-            .collect(),
-        Err(_) => Vec::new(),
+    let nb = a.bodies.len();
+    let mut adjacency: Vec<Vec<(usize, usize)>> = vec![Vec::new(); nb];
+    for (k, j) in a.joints.iter().enumerate() {
+        adjacency[j.parent.index()].push((k, j.child.index()));
+        adjacency[j.child.index()].push((k, j.parent.index()));
     }
+    let mut seen = vec![false; nb];
+    let mut in_tree = vec![false; a.joints.len()];
+    let mut queue = std::collections::VecDeque::from([a.fixed.index()]);
+    seen[a.fixed.index()] = true;
+    while let Some(b) = queue.pop_front() {
+        for &(k, other) in &adjacency[b] {
+            if !seen[other] {
+                seen[other] = true;
+                in_tree[k] = true;
+                queue.push_back(other);
+            }
+        }
+    }
+    a.joints
+        .iter()
+        .zip(&in_tree)
+        .filter(|(_, t)| !**t)
+        .map(|(j, _)| j.name.clone())
+        .collect()
 }
 
 /// Appends `text` as comment lines of at most [`COMMENT_WIDTH`] characters.
@@ -190,5 +198,41 @@ fn wrap(s: &mut String, text: &str) {
     if line.len() > 1 {
         s.push_str(&line);
         s.push('\n');
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::graph::{Joint, Topology};
+    use crate::mechanisms::double_hoop::{DoubleHoopParams, Part};
+    use crate::mechanisms::file::builtin;
+
+    #[test]
+    fn the_cut_joints_are_the_topologys() {
+        for d in [
+            builtin::sle3(&Default::default()).unwrap(),
+            builtin::double_hoop(&DoubleHoopParams::default(), Part::Hoop).unwrap(),
+            builtin::double_hoop(&DoubleHoopParams::default(), Part::TwoSectors).unwrap(),
+        ] {
+            let a = d.file.assembly();
+            let names: Vec<String> = a.bodies.iter().map(|b| b.name.clone()).collect();
+            let joints: Vec<Joint> = a
+                .joints
+                .iter()
+                .map(|j| Joint {
+                    name: j.name.clone(),
+                    parent: j.parent,
+                    child: j.child,
+                })
+                .collect();
+            let t = Topology::new(&names, &joints, a.fixed).unwrap();
+            let want: Vec<String> = t
+                .loops
+                .iter()
+                .map(|l| a.joints[l.cut.index()].name.clone())
+                .collect();
+            assert_eq!(cut_joints(&d.file), want, "{}", a.name);
+        }
     }
 }
