@@ -47,7 +47,7 @@ pub use crate::mechanisms::catalogue::{
 pub use crate::mechanisms::params::{ParamClass, ParamSpec};
 pub use outputs::{
     BODY_QUANTITIES, BodyQuantity, COUPLING_LEN, COUPLING_QUANTITIES, OutputLayout, PER_BODY,
-    block_len, slot,
+    STEP_MEAN_LEN, STEP_MEAN_QUANTITY, block_len, slot, step_mean_values,
 };
 pub use settings::{
     FORWARD_MAX_STEPS, FORWARD_PARAMS, ForwardParam, ForwardParamSpec, ForwardSettings, STOP_LATCH,
