@@ -12,9 +12,11 @@
 //!   attitude-coupling example `examples/attitude_coupling.py` (hoop on the spacecraft bus, both
 //!   drives) into `out/coupling/`; each FMU's page with its 3D view goes to `out/view/`; and a
 //!   small design sweep on Dask (`examples/sweep.py`) into `out/sweep/`.
-//! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the Python venv,
-//!   Debian's Chromium when missing (the browser test) and `pytest tests/python`, and the second
-//!   importer's tests (`tests/fmi-crate`, the `fmi` crate; libclang-dev installed when missing).
+//! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the memory harness
+//!   `tests/memcheck.rs` under valgrind, the Python venv, Debian's Chromium when missing (the
+//!   browser test) and `pytest tests/python` (with the call-sequence fuzzer on every packaged
+//!   FMU), and the second importer's tests (`tests/fmi-crate`, the `fmi` crate; libclang-dev
+//!   installed when missing).
 //! - `cargo xtask fmi-crate`: those last tests alone (after `cargo xtask fmu`).
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
@@ -585,6 +587,61 @@ fn cli_deployments() -> Res<()> {
     Ok(())
 }
 
+/// The memory harness `tests/memcheck.rs` (the packaged FMUs through their C ABI: both drive
+/// modes, both mechanisms and the bus, FMU states, bad calls) under valgrind memcheck: any
+/// invalid read or write, use of uninitialized memory, or definite or indirect leak fails.
+fn memcheck() -> Res<()> {
+    if Command::new("valgrind").arg("--version").output().is_err() {
+        return Err(
+            "valgrind not found: it is on every machine kind of this project (Debian \
+                    package valgrind)"
+                .into(),
+        );
+    }
+    // The features of the workspace test run above, so nothing is rebuilt.
+    let out = cargo()
+        .args(["test", "-p", "screwfmu", "--features", "panic-injection"])
+        .args(["--test", "memcheck", "--no-run", "--message-format=json"])
+        .current_dir(root())
+        .output()
+        .map_err(|e| format!("cargo test --test memcheck --no-run: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "cargo test --test memcheck --no-run failed ({})",
+            out.status
+        ));
+    }
+    let json = String::from_utf8_lossy(&out.stdout);
+    let exe = json
+        .lines()
+        .filter(|l| l.contains("\"name\":\"memcheck\""))
+        .find_map(|l| {
+            let (_, rest) = l.split_once("\"executable\":\"")?;
+            rest.split_once('"').map(|(p, _)| PathBuf::from(p))
+        })
+        .ok_or("cargo did not report the memcheck harness's executable")?;
+    println!("xtask: valgrind memcheck of {}", exe.display());
+    let t0 = std::time::Instant::now();
+    run(
+        Command::new("valgrind")
+            .args([
+                "--tool=memcheck",
+                "--quiet",
+                "--leak-check=full",
+                "--show-leak-kinds=definite,indirect",
+                "--errors-for-leak-kinds=definite,indirect",
+                "--error-exitcode=1",
+            ])
+            .arg(&exe),
+        "valgrind memcheck of tests/memcheck.rs",
+    )?;
+    println!(
+        "xtask: valgrind memcheck clean ({:.0} s)",
+        t0.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
 fn run_tests() -> Res<()> {
     run(
         cargo().args(["fmt", "--all", "--check"]),
@@ -611,6 +668,7 @@ fn run_tests() -> Res<()> {
         ]),
         "cargo test --workspace",
     )?;
+    memcheck()?;
     let py = venv_python()?;
     ensure_chromium()?;
     run(
