@@ -576,12 +576,25 @@ fn a_scenario_through_a_singular_configuration_stops_naming_q_the_loop_and_the_r
             "screwfmu: error: {}: the default scenario stops at t = ",
             path.display()
         ),
-        "singular configuration at q = 1.57079633",
+        "singular configuration at q = ",
         "cut joint",
         "residual",
     ] {
         assert!(err.contains(e), "'{e}' in: {err}");
     }
+    // The flat position β = π/2, found where the corrector's condition number gives up
+    // (1.5e-8 rad before it measured; the figure depends on the continuation's steps, which
+    // scale with the range's width).
+    let q: f64 = err
+        .split("singular configuration at q = ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("no q in: {err}"));
+    assert!(
+        (q - std::f64::consts::FRAC_PI_2).abs() < 1e-7,
+        "singular q {q} in: {err}"
+    );
     assert!(
         !out.join("TripleSLE_file_trajectory.csv").exists(),
         "no half-written CSV"

@@ -561,10 +561,13 @@ fn placement_is_deterministic_whatever_the_history() {
             let mut fresh = Data::new(m);
             kinematics::update(m, &mut fresh, q).unwrap();
             let expect = bits(&fresh);
+            // Walked from the low end of the declared range (the engine's range reaches 5 %
+            // past it, beyond the lazy tongs' folded singular configuration at 0).
             let mut walked = Data::new(m);
+            let low = m.drive_range.min.max(0.0);
             for k in 0..=50 {
-                let p = m.drive_range.min + (q - m.drive_range.min) * k as f64 / 50.0;
-                if p > m.drive_range.min {
+                let p = low + (q - low) * k as f64 / 50.0;
+                if p > low {
                     kinematics::update(m, &mut walked, p).unwrap();
                 }
             }
