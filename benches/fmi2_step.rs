@@ -61,13 +61,39 @@ struct Fns {
     real_status: RealStatus,
 }
 
-fn load(id: &str) -> (Option<libloading::Library>, Fns, &'static str) {
-    // SCREWFMU_BENCH_FMUS: another folder of packaged FMUs (an A/B against an older build).
+/// The packaged FMU `<id>.fmu`: in `SCREWFMU_BENCH_FMUS` (another folder of packaged FMUs, for
+/// an A/B against an older build) or `target/fmu`.
+fn fmu_path(id: &str) -> std::path::PathBuf {
     let dir = std::env::var_os("SCREWFMU_BENCH_FMUS").map_or_else(
         || std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu"),
         std::path::PathBuf::from,
     );
-    let fmu = dir.join(format!("{id}.fmu"));
+    dir.join(format!("{id}.fmu"))
+}
+
+/// An FMU made from a mechanism file (`cargo xtask fmu --mechanism FILE`): its `resources/`
+/// extracted to a temporary folder (the `file:` URI a host passes to `fmi2Instantiate`) and the
+/// mechanism as its binary makes it from them. `None` if the FMU is not packaged.
+fn file_fmu(id: &str) -> Option<(CString, screwfmu::sim::Mechanism)> {
+    use screwfmu::fmi2::unit::MECHANISM_FILE;
+    use screwfmu::mechanisms::{catalogue, file};
+    let mut z = zip::ZipArchive::new(std::fs::File::open(fmu_path(id)).ok()?).unwrap();
+    let mut bytes = Vec::new();
+    z.by_name(&format!("resources/{MECHANISM_FILE}"))
+        .unwrap()
+        .read_to_end(&mut bytes)
+        .unwrap();
+    let dir = std::env::temp_dir().join(format!("screwfmu-bench-{id}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join(MECHANISM_FILE), &bytes).unwrap();
+    let f = file::parse_bytes(&bytes, "resources/mechanism.toml").unwrap();
+    let mech = screwfmu::sim::Mechanism::from_file(&f, catalogue::content_digest(&bytes));
+    let uri = CString::new(format!("file://{}", dir.display())).unwrap();
+    Some((uri, mech))
+}
+
+fn load(id: &str) -> (Option<libloading::Library>, Fns, &'static str) {
+    let fmu = fmu_path(id);
     if let Ok(f) = std::fs::File::open(&fmu) {
         let mut z = zip::ZipArchive::new(f).unwrap();
         let mut bin = Vec::new();
@@ -118,18 +144,78 @@ fn bench(c: &mut Criterion) {
     // Periodic commands that stay inside the drive range for any t.
     let sle = |t: f64| [0.8 + 0.5 * t.sin(), 0.5 * t.cos(), -0.5 * t.sin()];
     let hoop = |t: f64| [1.0 + 0.5 * t.sin(), 0.5 * t.cos(), -0.5 * t.sin()];
-    bench_fmu(c, MechanismKind::TripleSle, &sle);
-    bench_fmu(c, MechanismKind::DoubleHoop { n: 12 }, &hoop);
+    bench_fmu(c, "", MechanismKind::TripleSle.mechanism(), None, &sle);
+    bench_fmu(
+        c,
+        "",
+        MechanismKind::DoubleHoop { n: 12 }.mechanism(),
+        None,
+        &hoop,
+    );
 }
 
-fn bench_fmu(c: &mut Criterion, kind: MechanismKind, command: &dyn Fn(f64) -> [f64; 3]) {
-    let mech = kind.mechanism();
+/// Issue 10: the FMU packaged from `examples/mechanisms/sle3.toml` (`cargo xtask fmu --mechanism
+/// examples/mechanisms/sle3.toml`: `target/fmu/TripleSLE_file.fmu`) beside the built-in
+/// TripleSLE, the same loop (set 3 inputs + `fmi2DoStep` + get every Real output and `dof`).
+fn bench_file(c: &mut Criterion) {
+    let sle = |t: f64| [0.8 + 0.5 * t.sin(), 0.5 * t.cos(), -0.5 * t.sin()];
+    let Some((uri, mech)) = file_fmu(FILE_SLE3) else {
+        eprintln!("fmi2_step: {FILE_SLE3}.fmu not packaged: skipping the FMU-from-a-file group");
+        return;
+    };
+    let group = "FMU from a file: ";
+    bench_fmu(c, group, MechanismKind::TripleSle.mechanism(), None, &sle);
+    bench_fmu(c, group, mech, Some(&uri), &sle);
+}
+
+/// The model identifier of the FMU packaged from `examples/mechanisms/sle3.toml`.
+const FILE_SLE3: &str = "TripleSLE_file";
+
+/// An initialized motion-driven instance with `command(0)` as its start inputs.
+fn motion_instance(
+    f: &Fns,
+    guid: &CString,
+    resource: Option<&CString>,
+    inputs: &[u32],
+    command: &dyn Fn(f64) -> [f64; 3],
+) -> fmi2Component {
+    let name = CString::new("bench").unwrap();
+    // SAFETY: the FMI calling sequence with valid arguments.
+    unsafe {
+        let comp = (f.inst)(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            resource.map_or(null(), |r| r.as_ptr()),
+            null(),
+            0,
+            0,
+        );
+        assert!(!comp.is_null());
+        assert_eq!((f.setup)(comp, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!((f.enter)(comp), fmi2OK);
+        assert_eq!(
+            (f.set)(comp, inputs.as_ptr(), 3, command(0.0).as_ptr()),
+            fmi2OK
+        );
+        assert_eq!((f.exit)(comp), fmi2OK);
+        comp
+    }
+}
+
+/// One motion-driven step with every output read, named `{prefix}{id} …`.
+fn bench_fmu(
+    c: &mut Criterion,
+    prefix: &str,
+    mech: screwfmu::sim::Mechanism,
+    resource: Option<&CString>,
+    command: &dyn Fn(f64) -> [f64; 3],
+) {
     let id = mech.model_identifier.clone();
     let (_lib, f, what) = load(&id);
     eprintln!("fmi2_step: {id}: using the {what}");
     let table = VariableTable::new(mech);
     let guid = CString::new(description::guid(&table)).unwrap();
-    let name = CString::new("bench").unwrap();
     let reals: Vec<u32> = table
         .vars
         .iter()
@@ -144,29 +230,13 @@ fn bench_fmu(c: &mut Criterion, kind: MechanismKind, command: &dyn Fn(f64) -> [f
     let mut out = vec![0.0; reals.len()];
     let mut d = [0i32];
     let h = 1e-3;
-    // SAFETY: the FMI calling sequence with valid arguments.
+    let comp = motion_instance(&f, &guid, resource, &inputs, command);
+    // SAFETY: the FMI calling sequence with valid arguments on a live instance.
     unsafe {
-        let comp = (f.inst)(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            null(),
-            0,
-            0,
-        );
-        assert!(!comp.is_null());
-        assert_eq!((f.setup)(comp, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!((f.enter)(comp), fmi2OK);
-        assert_eq!(
-            (f.set)(comp, inputs.as_ptr(), 3, command(0.0).as_ptr()),
-            fmi2OK
-        );
-        assert_eq!((f.exit)(comp), fmi2OK);
         let mut k: u64 = 0;
         c.bench_function(
             &format!(
-                "{id} set 3 inputs + fmi2DoStep + get {} Real and 1 Integer outputs",
+                "{prefix}{id} set 3 inputs + fmi2DoStep + get {} Real and 1 Integer outputs",
                 reals.len()
             ),
             |b| {
@@ -319,7 +389,7 @@ fn torque(c: &mut Criterion) {
     let mech = MechanismKind::TripleSle.mechanism();
     let (_lib2, f2, what) = load(&mech.model_identifier);
     eprintln!("fmi2_step torque: TripleSLE: using the {what}");
-    let table = VariableTable::new(mech);
+    let table = VariableTable::new(mech.clone());
     let guid = CString::new(description::guid(&table)).unwrap();
     let read = [
         table.by_name("angle").unwrap().vr,
@@ -337,6 +407,7 @@ fn torque(c: &mut Criterion) {
         1000,
         1e-3,
     );
+    eprintln!("TripleSLE 2 N.m through the FMU, tolerance 1e-14: beta(1 s) = {reference:?}");
     for tol in [None, Some(1e-9)] {
         let q = torque_run(
             &f2,
@@ -361,6 +432,18 @@ fn torque(c: &mut Criterion) {
             },
         );
     }
+    // The same run through the engine alone (the model, evaluator and forward configuration
+    // the FMU builds), in the same criterion run.
+    let eng = engine_setup(&mech);
+    let q = engine_run(&eng, 1000, 1e-3);
+    eprintln!(
+        "TripleSLE 2 N.m, engine alone (dynamics::forward::advance): |beta(1 s) - reference(1e-14)| = {:.2e} rad",
+        (q - reference).abs()
+    );
+    g.bench_function(
+        "TripleSLE 2 N.m from 0.3 rad, 1 s at 1 ms steps, engine alone (dynamics::forward)",
+        |b| b.iter(|| std::hint::black_box(engine_run(&eng, 1000, 1e-3))),
+    );
     g.finish();
 }
 
@@ -483,7 +566,7 @@ fn bus(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench, engine, torque, bus, call_cost);
+criterion_group!(benches, bench, engine, torque, bus, call_cost, bench_file);
 
 /// `SCREWFMU_COUNT_CALLS=N cargo bench --bench fmi2_step` makes N `fmi2GetRealStatus` calls on
 /// one TripleSLE instance and exits, without criterion: run it under `valgrind --tool=callgrind`
@@ -493,60 +576,15 @@ criterion_group!(benches, bench, engine, torque, bus, call_cost);
 /// `SCREWFMU_COUNT_STEPS=N` does the same with N TripleSLE steps of the first benchmark (set 3
 /// inputs, `fmi2DoStep`, get every Real output and `dof`).
 fn count_calls(n: u64, steps: bool) {
+    if steps {
+        return count_steps(n, MechanismKind::TripleSle.mechanism(), None);
+    }
     let mech = MechanismKind::TripleSle.mechanism();
     let (_lib, f, what) = load(&mech.model_identifier);
     let table = VariableTable::new(mech);
     let guid = CString::new(description::guid(&table)).unwrap();
     let a = torque_instance(&f, &table, &guid, &[], None);
     let mut t = 0.0;
-    if steps {
-        // SAFETY: the instance is freed; a new motion-driven one is stepped below.
-        unsafe { (f.free)(a) };
-        let command = |t: f64| [0.8 + 0.5 * t.sin(), 0.5 * t.cos(), -0.5 * t.sin()];
-        let reals: Vec<u32> = table
-            .vars
-            .iter()
-            .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
-            .map(|v| v.vr)
-            .collect();
-        let dof = [table.by_name("dof").unwrap().vr];
-        let inputs: Vec<u32> = ["angle_in", "speed_in", "accel_in"]
-            .iter()
-            .map(|n| table.by_name(n).unwrap().vr)
-            .collect();
-        let mut out = vec![0.0; reals.len()];
-        let mut d = [0i32];
-        let name = CString::new("count").unwrap();
-        // SAFETY: the FMI calling sequence with valid arguments; freed once.
-        unsafe {
-            let c = (f.inst)(
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                null(),
-                0,
-                0,
-            );
-            assert_eq!((f.setup)(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-            assert_eq!((f.enter)(c), fmi2OK);
-            assert_eq!(
-                (f.set)(c, inputs.as_ptr(), 3, command(0.0).as_ptr()),
-                fmi2OK
-            );
-            assert_eq!((f.exit)(c), fmi2OK);
-            for k in 0..n {
-                let t = k as f64 * 1e-3;
-                (f.set)(c, inputs.as_ptr(), 3, command(t).as_ptr());
-                assert_eq!((f.step)(c, t, (k + 1) as f64 * 1e-3 - t, 1), fmi2OK);
-                (f.get)(c, reals.as_ptr(), reals.len(), out.as_mut_ptr());
-                (f.geti)(c, dof.as_ptr(), 1, d.as_mut_ptr());
-            }
-            (f.free)(c);
-        }
-        eprintln!("fmi2_step: {n} TripleSLE steps through the {what}");
-        return;
-    }
     for _ in 0..n {
         // SAFETY: a live instance and a valid out pointer.
         let s = unsafe { (f.real_status)(a, fmi2LastSuccessfulTime, &mut t) };
@@ -557,13 +595,128 @@ fn count_calls(n: u64, steps: bool) {
     eprintln!("fmi2_step: {n} calls of fmi2GetRealStatus through the {what}");
 }
 
+/// What the FMU builds from a mechanism's default values for the torque-driven run: the model
+/// with its evaluator and the forward-dynamics configuration.
+type Engine = (
+    screwfmu::mechanisms::catalogue::Built,
+    screwfmu::dynamics::forward::ForwardConfig,
+);
+
+fn engine_setup(mech: &screwfmu::sim::Mechanism) -> Engine {
+    let built = mech.build_with_evaluator(&mech.default_values()).unwrap();
+    let cfg = mech
+        .forward_config(&mech.default_values(), &mech.forward_defaults())
+        .unwrap();
+    (built, cfg)
+}
+
+/// `n` motion-driven steps of the first benchmark (set 3 inputs, `fmi2DoStep`, get every Real
+/// output and `dof`) through `mech`'s packaged FMU (`resource`: its resources' URI, for an FMU
+/// from a file). `SCREWFMU_COUNT_FILE_STEPS=N`: the same through `TripleSLE_file.fmu`.
+fn count_steps(n: u64, mech: screwfmu::sim::Mechanism, resource: Option<&CString>) {
+    let (_lib, f, what) = load(&mech.model_identifier);
+    let table = VariableTable::new(mech);
+    let guid = CString::new(description::guid(&table)).unwrap();
+    let command = |t: f64| [0.8 + 0.5 * t.sin(), 0.5 * t.cos(), -0.5 * t.sin()];
+    let reals: Vec<u32> = table
+        .vars
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+        .map(|v| v.vr)
+        .collect();
+    let dof = [table.by_name("dof").unwrap().vr];
+    let inputs: Vec<u32> = ["angle_in", "speed_in", "accel_in"]
+        .iter()
+        .map(|n| table.by_name(n).unwrap().vr)
+        .collect();
+    let mut out = vec![0.0; reals.len()];
+    let mut d = [0i32];
+    let c = motion_instance(&f, &guid, resource, &inputs, &command);
+    // SAFETY: the FMI calling sequence with valid arguments; freed once.
+    unsafe {
+        for k in 0..n {
+            let t = k as f64 * 1e-3;
+            (f.set)(c, inputs.as_ptr(), 3, command(t).as_ptr());
+            assert_eq!((f.step)(c, t, (k + 1) as f64 * 1e-3 - t, 1), fmi2OK);
+            (f.get)(c, reals.as_ptr(), reals.len(), out.as_mut_ptr());
+            (f.geti)(c, dof.as_ptr(), 1, d.as_mut_ptr());
+        }
+        (f.free)(c);
+    }
+    eprintln!(
+        "fmi2_step: {n} {} steps through the {what}, {} Real outputs",
+        table.mechanism.model_identifier,
+        reals.len()
+    );
+}
+
+/// The triple-SLE run of issue 12's performance goal: β0 = 0.3 rad at rest, `torque_in` 2 N·m,
+/// gravity on, default tolerance.
+const SLE_TORQUE_START: [(&str, f64); 3] = [
+    ("angle_start", 0.3),
+    ("speed_start", 0.0),
+    ("torque_in", 2.0),
+];
+
+/// `SCREWFMU_COUNT_TORQUE=N`: N steps of 1 ms of the TripleSLE torque-driven run
+/// ([`SLE_TORQUE_START`]) through the packaged binary, reading `angle` and `speed` after each
+/// (instantiation and initialization included, the same for every N: the difference of two
+/// counts is the steps'). `SCREWFMU_COUNT_ENGINE=N`: the same N steps through
+/// `dynamics::forward::advance` alone (the model, evaluator and configuration the FMU builds).
+fn count_torque(n: usize, engine: bool) {
+    let mech = MechanismKind::TripleSle.mechanism();
+    if engine {
+        let q = engine_run(&engine_setup(&mech), n, 1e-3);
+        eprintln!("fmi2_step: {n} TripleSLE torque-driven steps through the engine: q = {q}");
+        return;
+    }
+    let (_lib, f, what) = load(&mech.model_identifier);
+    let table = VariableTable::new(mech);
+    let guid = CString::new(description::guid(&table)).unwrap();
+    let read = [
+        table.by_name("angle").unwrap().vr,
+        table.by_name("speed").unwrap().vr,
+    ];
+    let comp = torque_instance(&f, &table, &guid, &SLE_TORQUE_START, None);
+    let q = torque_run(&f, comp, &read, n, 1e-3);
+    eprintln!("fmi2_step: {n} TripleSLE torque-driven steps through the {what}: q = {q}");
+}
+
+/// `n` communication steps of `h` of the TripleSLE run ([`SLE_TORQUE_START`]) through
+/// `dynamics::forward::advance` alone, on the model, evaluator and forward configuration that
+/// the FMU builds from its default values; the last angle.
+fn engine_run(engine: &Engine, n: usize, h: f64) -> f64 {
+    use screwfmu::dynamics::forward::{self, DriveInputs, ForwardState};
+    let (built, cfg) = engine;
+    let (model, kin) = (&built.model, built.evaluator.as_ref());
+    let mut data = screwfmu::model::Data::new(model);
+    let inputs = DriveInputs::torque(2.0);
+    let mut s = ForwardState::new(model, &mut data, kin, cfg, 0.0, 0.3, 0.0, inputs).unwrap();
+    let mut q = 0.0;
+    for k in 1..=n {
+        forward::advance(model, &mut data, kin, cfg, &mut s, &inputs, k as f64 * h).unwrap();
+        q = std::hint::black_box(s.current().q);
+    }
+    q
+}
+
 fn main() {
     let count = |var: &str| std::env::var(var).ok().and_then(|s| s.parse().ok());
+    if let Some(n) = count("SCREWFMU_COUNT_TORQUE") {
+        return count_torque(n as usize, false);
+    }
+    if let Some(n) = count("SCREWFMU_COUNT_ENGINE") {
+        return count_torque(n as usize, true);
+    }
     if let Some(n) = count("SCREWFMU_COUNT_CALLS") {
         return count_calls(n, false);
     }
     if let Some(n) = count("SCREWFMU_COUNT_STEPS") {
         return count_calls(n, true);
+    }
+    if let Some(n) = count("SCREWFMU_COUNT_FILE_STEPS") {
+        let (uri, mech) = file_fmu(FILE_SLE3).expect("TripleSLE_file.fmu packaged");
+        return count_steps(n, mech, Some(&uri));
     }
     benches();
     Criterion::default().configure_from_args().final_summary();

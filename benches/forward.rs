@@ -34,40 +34,44 @@ fn config(tol: f64) -> ForwardConfig {
 }
 
 /// The final angle after 1 s at 1 ms communication steps.
-fn deploy(model: &Model, data: &mut Data, cfg: &ForwardConfig) -> f64 {
+fn deploy(model: &Model, data: &mut Data, kin: &dyn Evaluator, cfg: &ForwardConfig) -> f64 {
     let inputs = DriveInputs::torque(2.0);
-    let mut s =
-        ForwardState::new(model, data, &GeneralPath, cfg, 0.0, 0.3, 0.0, inputs).expect("start");
+    let mut s = ForwardState::new(model, data, kin, cfg, 0.0, 0.3, 0.0, inputs).expect("start");
     for k in 1..=1000 {
-        advance(
-            model,
-            data,
-            &GeneralPath,
-            cfg,
-            &mut s,
-            &inputs,
-            k as f64 * 1e-3,
-        )
-        .expect("step");
+        advance(model, data, kin, cfg, &mut s, &inputs, k as f64 * 1e-3).expect("step");
     }
     s.current().q
 }
 
+/// The triple-SLE run with the general screw solve ([`GeneralPath`]) and with the closed-form
+/// rates the FMU uses ([`sle3::SleRates`]), against the general path at tolerance 1e-14.
 fn bench(c: &mut Criterion) {
     let model = sle3::build(&sle3::TripleSleParams::default()).expect("model");
     let mut data = Data::new(&model);
-    let reference = deploy(&model, &mut data, &config(1e-14));
-    for tol in [1e-9, 1e-10] {
-        let cfg = config(tol);
-        let q = deploy(&model, &mut data, &cfg);
-        println!(
-            "tolerance {tol:e}: |β(1 s) − reference| = {:.2e} rad",
-            (q - reference).abs()
-        );
-        c.bench_function(
-            &format!("sle3 torque-driven 1 s at 1 ms steps, tol {tol:e}"),
-            |b| b.iter(|| black_box(deploy(&model, &mut data, &cfg))),
-        );
+    let fast = sle3::SleRates::new();
+    let reference = deploy(&model, &mut data, &GeneralPath, &config(1e-14));
+    let fast_reference = deploy(&model, &mut data, &fast, &config(1e-14));
+    println!(
+        "reference (general path, tolerance 1e-14): β(1 s) = {reference:?}; closed-form rates: \
+         {fast_reference:?} ({:.1e} apart)",
+        (fast_reference - reference).abs()
+    );
+    for (path, kin) in [
+        ("general screw solve", &GeneralPath as &dyn Evaluator),
+        ("closed-form rates", &fast),
+    ] {
+        for tol in [1e-9, 1e-10] {
+            let cfg = config(tol);
+            let q = deploy(&model, &mut data, kin, &cfg);
+            println!(
+                "{path}, tolerance {tol:e}: |β(1 s) − reference| = {:.2e} rad",
+                (q - reference).abs()
+            );
+            c.bench_function(
+                &format!("sle3 torque-driven 1 s at 1 ms steps, {path}, tol {tol:e}"),
+                |b| b.iter(|| black_box(deploy(&model, &mut data, kin, &cfg))),
+            );
+        }
     }
 }
 

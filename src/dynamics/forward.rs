@@ -250,20 +250,19 @@ impl DriveInputs {
 
     fn check(&self) -> Result<(), ForwardError> {
         let b = &self.base;
-        let all = [self.torque, self.base_time]
-            .into_iter()
-            .chain(b.omega.iter().copied())
-            .chain(b.alpha.iter().copied())
-            .chain(b.accel.iter().copied());
-        for v in all {
-            if !v.is_finite() {
-                return Err(ForwardError::Invalid {
-                    what: "input",
-                    value: v,
-                });
-            }
+        let all = [self.torque, self.base_time];
+        let vectors = [&b.omega, &b.alpha, &b.accel];
+        match all
+            .iter()
+            .chain(vectors.iter().flat_map(|v| v.as_slice()))
+            .find(|v| !v.is_finite())
+        {
+            Some(&value) => Err(ForwardError::Invalid {
+                what: "input",
+                value,
+            }),
+            None => Ok(()),
         }
-        Ok(())
     }
 }
 

@@ -447,7 +447,6 @@ impl Instance {
                 ))
             })?;
         let p = st.current();
-        let sym = self.table.mechanism.drive_symbol.clone();
         for ev in &events {
             self.v.events = self.v.events.saturating_add(1);
             if matches!(
@@ -458,8 +457,8 @@ impl Instance {
                 self.v.latch_energy = -ev.energy;
             }
             let msg = format!(
-                "{:?} at t = {} s ({sym} stop), impulse {:e}, kinetic energy change {:e} J",
-                ev.kind, ev.t, ev.impulse, ev.energy
+                "{:?} at t = {} s ({} stop), impulse {:e}, kinetic energy change {:e} J",
+                ev.kind, ev.t, self.table.mechanism.drive_symbol, ev.impulse, ev.energy
             );
             self.push_log(Category::Events, msg);
         }
@@ -569,10 +568,8 @@ impl Instance {
     /// The base motion set by the `base.*` inputs (a zero of either sign is +0: the fixed
     /// base's arithmetic, bit for bit).
     fn base_motion(&self) -> BaseMotion {
-        let x: Vec<f64> = self.v.inputs[BASE_INPUT0..]
-            .iter()
-            .map(|v| v + 0.0)
-            .collect();
+        let x: [f64; INPUTS - BASE_INPUT0] =
+            std::array::from_fn(|k| self.v.inputs[BASE_INPUT0 + k] + 0.0);
         BaseMotion {
             omega: Vector3::new(x[0], x[1], x[2]),
             alpha: Vector3::new(x[3], x[4], x[5]),

@@ -358,7 +358,20 @@ fn solve_rates(model: &Model, data: &mut Data) -> Result<(), KinematicsError> {
             .map_err(|(rank, needed)| singular(rank, needed))?;
         }
     }
-    // κ_b = β_b + Σ_path sign · w_j $_j, down the tree.
+    tree_kappa(model, screws, rate_ratios, accel_bias, jacobians, kappa);
+    Ok(())
+}
+
+/// `κ_b = β_b + Σ_path sign · w_j $_j`, down the tree (with `β_b` the velocity-product part).
+fn tree_kappa(
+    model: &Model,
+    screws: &[Twist],
+    rate_ratios: &[f64],
+    accel_bias: &[f64],
+    jacobians: &[Twist],
+    kappa: &mut [Twist],
+) {
+    let topo = &model.topology;
     kappa[topo.root.index()] = Twist::zero();
     for &b in topo.order.iter().skip(1) {
         if let Some(e) = topo.edges[b.index()] {
@@ -368,6 +381,51 @@ fn solve_rates(model: &Model, data: &mut Data) -> Result<(), KinematicsError> {
                 + (bracket * rate_ratios[j] + screws[j] * accel_bias[j]) * e.sign;
         }
     }
+}
+
+/// As [`update`], for a closed-form mechanism whose joint rates are constant multiples of the
+/// drive rate, `q̇_j = u_j q̇` with `u_j = ratios[j]` at every configuration (so `w_j = 0`: the
+/// joint angles are linear in `q`, as in the triple-SLE, paper 1 §2): the loop equations are not
+/// solved, the Jacobians and velocity-product terms follow down the tree from the given ratios,
+/// and `closure_residual` is their residual in the loop equations (how well the ratios close the
+/// loops at `q`). Falls back to [`update`] for a model placed by loop closure or ratios of the
+/// wrong length. Unlike [`update`], a singular configuration inside the drive range is not
+/// detected: only for mechanisms regular on their whole drive range.
+pub fn update_with_constant_rates(
+    model: &Model,
+    data: &mut Data,
+    q: f64,
+    ratios: &[f64],
+) -> Result<(), KinematicsError> {
+    let Placer::ClosedForm(geometry) = model.placer() else {
+        return update(model, data, q);
+    };
+    if ratios.len() != model.njoints() {
+        return update(model, data, q);
+    }
+    let range = &model.drive_range;
+    if !range.contains(q) {
+        return Err(KinematicsError::OutOfRange {
+            symbol: range.symbol,
+            value: q,
+            range: range.describe(),
+        });
+    }
+    place_closed_form(model, geometry.as_ref(), data, q);
+    let Data {
+        screws,
+        rate_ratios,
+        accel_bias,
+        jacobians,
+        kappa,
+        closure_residual,
+        ..
+    } = data;
+    rate_ratios.copy_from_slice(ratios);
+    accel_bias.fill(0.0);
+    *closure_residual = solve::loop_residual(model, screws, rate_ratios);
+    tree_jacobians(model, screws, rate_ratios, jacobians);
+    tree_kappa(model, screws, rate_ratios, accel_bias, jacobians, kappa);
     Ok(())
 }
 

@@ -271,21 +271,27 @@ impl Workspace {
 
     /// Largest absolute entry of the scaled loop equations `A q̇` for the per-joint rates `rates`.
     pub fn residual(&self, model: &Model, screws: &[Twist], rates: &[f64]) -> f64 {
-        let inv_len = 1.0 / model.length_scale;
-        let mut worst = 0.0f64;
-        for lp in &model.topology.loops {
-            let mut sum = Twist::zero();
-            for &(jid, sign) in &lp.joints {
-                sum += screws[jid.index()] * (sign * rates[jid.index()]);
-            }
-            let v = sum.as_vector();
-            for r in 0..6 {
-                let scale = if r < 3 { 1.0 } else { inv_len };
-                worst = worst.max((v[r] * scale).abs());
-            }
-        }
-        worst
+        loop_residual(model, screws, rates)
     }
+}
+
+/// The largest residual of the loop velocity equations `Σ sign_j u_j $_j = 0` at `rates` (linear
+/// rows divided by the length scale).
+pub(crate) fn loop_residual(model: &Model, screws: &[Twist], rates: &[f64]) -> f64 {
+    let inv_len = 1.0 / model.length_scale;
+    let mut worst = 0.0f64;
+    for lp in &model.topology.loops {
+        let mut sum = Twist::zero();
+        for &(jid, sign) in &lp.joints {
+            sum += screws[jid.index()] * (sign * rates[jid.index()]);
+        }
+        let v = sum.as_vector();
+        for r in 0..6 {
+            let scale = if r < 3 { 1.0 } else { inv_len };
+            worst = worst.max((v[r] * scale).abs());
+        }
+    }
+    worst
 }
 
 /// Applies the reflector `I − τ v vᵀ` (with `v = (1, v_tail)` starting at row `k`) to every

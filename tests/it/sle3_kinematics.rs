@@ -341,3 +341,65 @@ fn invalid_parameters_are_rejected() {
         assert!(err.to_string().contains(name), "{err}");
     }
 }
+
+/// The closed-form rates (`sle3::SleRates`: hub joints `±1`, hinges `2` per unit `β̇`) against the
+/// general screw solve: the same rate ratios, zero acceleration terms, Jacobians,
+/// velocity-product terms and equation-of-motion terms at every test angle, and they close the
+/// loops. Both are backward-stable evaluations of the same quantities: they differ by rounding
+/// only (`CLOSURE_TOL` relative to the O(1–10) entries). Within 1e-6 of the open range's ends
+/// the general solve loses digits (its matrix's condition grows like 1/β and 1/cos β: 4e-10 in
+/// u at π/2 − 1e-6) while the constant rates still close the loops to rounding.
+#[test]
+fn closed_form_rates_match_the_general_screw_solve() {
+    use screwfmu::kinematics::Evaluator;
+    let m = model();
+    let fast = sle3::SleRates::new();
+    let (mut dg, mut df) = (Data::new(&m), Data::new(&m));
+    let close = |a: f64, b: f64| (a - b).abs() <= CLOSURE_TOL * (1.0 + a.abs());
+    for q in [1e-6, std::f64::consts::FRAC_PI_2 - 1e-6] {
+        fast.update(&m, &mut df, q).unwrap();
+        assert!(
+            df.closure_residual <= CLOSURE_TOL,
+            "q = {q}: {}",
+            df.closure_residual
+        );
+    }
+    for q in betas() {
+        kinematics::update(&m, &mut dg, q).unwrap();
+        fast.update(&m, &mut df, q).unwrap();
+        assert!(
+            df.closure_residual <= CLOSURE_TOL,
+            "q = {q}: {}",
+            df.closure_residual
+        );
+        for (j, (a, b)) in dg.rate_ratios.iter().zip(&df.rate_ratios).enumerate() {
+            assert!(close(*a, *b), "u[{j}] at q = {q}: {a} vs {b}");
+            assert!(b.abs() == 1.0 || *b == 2.0, "u[{j}] = {b}");
+        }
+        for (j, w) in dg.accel_bias.iter().enumerate() {
+            assert!(w.abs() <= CLOSURE_TOL, "w[{j}] at q = {q}: {w}");
+            assert_eq!(df.accel_bias[j], 0.0);
+        }
+        for k in 0..m.nbodies() {
+            for (what, a, b) in [
+                ("J", &dg.jacobians[k], &df.jacobians[k]),
+                ("kappa", &dg.kappa[k], &df.kappa[k]),
+            ] {
+                for (x, y) in a.as_vector().iter().zip(b.as_vector().iter()) {
+                    assert!(close(*x, *y), "{what}[{k}] at q = {q}: {a:?} vs {b:?}");
+                }
+            }
+        }
+        let (eg, ef) = (eom_terms(&m, &dg), eom_terms(&m, &df));
+        for (what, a, b) in [("m", eg.m, ef.m), ("c", eg.c, ef.c), ("g", eg.g, ef.g)] {
+            assert!(close(a, b), "{what} at q = {q}: {a} vs {b}");
+        }
+    }
+    // Outside the open range it refuses as the general path does.
+    for q in [0.0, std::f64::consts::FRAC_PI_2, -0.1, f64::NAN] {
+        assert!(matches!(
+            fast.update(&m, &mut df, q),
+            Err(KinematicsError::OutOfRange { .. })
+        ));
+    }
+}
