@@ -184,6 +184,21 @@ pub enum ForwardError {
         /// The step size (s).
         h: f64,
     },
+    /// Every stage evaluation of the step failed in the kinematics until the step reached the
+    /// minimum: the motion leads where the mechanism cannot be evaluated (a singular
+    /// configuration, the end of a loop closure's reach). `source` is the kinematic error of the
+    /// last attempt, with its drive angle (and, for loop closure, the loop and residual).
+    #[error(
+        "the motion from t = {t} s leads where the kinematics fails (step shrunk to {h:e} s): {source}"
+    )]
+    KinematicsFailed {
+        /// Time (s) of the step's start.
+        t: f64,
+        /// The last step size tried (s).
+        h: f64,
+        /// The kinematic error of the last attempt.
+        source: KinematicsError,
+    },
     /// More internal steps than allowed in one call.
     #[error("more than {0} internal steps in one call")]
     TooManySteps(u32),
@@ -685,15 +700,27 @@ pub fn advance(
         let inputs = s.inputs;
         let mut f =
             |t: f64, x: f64, xd: f64| map.accel(model, data, kin, cfg, &inputs.at(t), x, xd, sign);
+        // The kinematic error of the last attempt, if it failed there: the cause to report if
+        // the step shrinks to the minimum.
+        let mut kin_error = None;
         let (b, err) = loop {
             if h < cfg.tol.h_min {
-                return Err(ForwardError::StepTooSmall { t: a.t, h });
+                return Err(match kin_error {
+                    Some(source) => ForwardError::KinematicsFailed { t: a.t, h, source },
+                    None => ForwardError::StepTooSmall { t: a.t, h },
+                });
             }
             match dopri5_step(&mut f, &a, h, &cfg.tol) {
                 Ok((b, err)) if err <= 1.0 => break (b, err),
-                Ok((_, err)) => h = next_step(h, err),
+                Ok((_, err)) => {
+                    kin_error = None;
+                    h = next_step(h, err);
+                }
                 // A stage left the kinematic range or hit the singular point: retry shorter.
-                Err(ForwardError::Kinematics(_)) => h *= 0.25,
+                Err(ForwardError::Kinematics(e)) => {
+                    kin_error = Some(e);
+                    h *= 0.25;
+                }
                 Err(e) => return Err(e),
             }
             steps += 1;

@@ -4,11 +4,12 @@
 
 use nalgebra::UnitQuaternion;
 use screwfmu::dynamics::forward::{
-    self, Coordinate, DriveInputs, DriveModel, EndStops, ForwardConfig, ForwardState, StopMode,
+    self, Coordinate, DriveInputs, DriveModel, EndStops, ForwardConfig, ForwardError, ForwardState,
+    StopMode,
 };
 use screwfmu::dynamics::integrate::Tolerances;
 use screwfmu::dynamics::{self, base};
-use screwfmu::kinematics::{self, GeneralPath, Solver};
+use screwfmu::kinematics::{self, GeneralPath, KinematicsError, Solver};
 use screwfmu::mechanisms::assembly::{self, Assembly};
 use screwfmu::mechanisms::double_hoop::{self as dh, DoubleHoopParams, Part};
 use screwfmu::mechanisms::file;
@@ -407,4 +408,63 @@ fn sle3_assembly_forward_dynamics_follows_the_closed_form() {
         );
     }
     assert!(a.last().unwrap().0 > 0.35, "the torque must move the unit");
+}
+
+/// Issue 10 / forward dynamics: a file mechanism driven freely past the end of its range (the
+/// triple-SLE from its assembly, its deployment stop beyond the flat singular position β = π/2)
+/// fails with the kinematic cause (where, which drive angle, what the kinematics said), not a
+/// bare "step size below the minimum".
+#[test]
+fn driven_into_its_singular_end_the_motion_reports_the_kinematic_cause() {
+    let p = sle_pair();
+    let cfg = ForwardConfig {
+        drive: DriveModel::default(),
+        stops: EndStops {
+            folded: 0.05,
+            deployed: 1.7,
+            mode: StopMode::Latch,
+        },
+        tol: Tolerances::default(),
+        max_steps: 1_000_000,
+        coordinate: Coordinate::Angle,
+    };
+    let inputs = DriveInputs::torque(20.0);
+    let m = &p.general;
+    let mut d = Data::new(m);
+    let mut s = ForwardState::new(m, &mut d, &GeneralPath, &cfg, 0.0, 0.3, 0.0, inputs).unwrap();
+    let err = (1..=400)
+        .find_map(|k| {
+            forward::advance(
+                m,
+                &mut d,
+                &GeneralPath,
+                &cfg,
+                &mut s,
+                &inputs,
+                0.05 * k as f64,
+            )
+            .err()
+        })
+        .expect("the drive reaches the flat position β = π/2 under 20 N·m within 20 s");
+    let before = s.current().q;
+    let ForwardError::KinematicsFailed { t, source, .. } = &err else {
+        panic!("expected the kinematic cause, got {err:?}");
+    };
+    // The loop closure's own report: the drive angle (at π/2 to the step's rounding), the loop,
+    // the residual.
+    assert!(matches!(source, KinematicsError::Closure(_)), "{err:?}");
+    let msg = err.to_string();
+    for part in [
+        format!("t = {t} s"),
+        "q = 1.5707".to_string(),
+        "loop of cut joint".to_string(),
+        "residual".to_string(),
+    ] {
+        assert!(msg.contains(&part), "{part:?} not in {msg}");
+    }
+    // The state stays at the last communication point reached, before π/2.
+    assert!(
+        before < std::f64::consts::FRAC_PI_2 && before > 1.4,
+        "{before}"
+    );
 }
