@@ -92,6 +92,28 @@ fn file_fmu(id: &str) -> Option<(CString, screwfmu::sim::Mechanism)> {
     Some((uri, mech))
 }
 
+/// The GUID and the value references by name of the packaged FMU `<id>.fmu`, from its own
+/// `modelDescription.xml` (for an A/B against a build whose variable table is not today's).
+fn fmu_description(id: &str) -> Option<(CString, std::collections::HashMap<String, u32>)> {
+    let mut z = zip::ZipArchive::new(std::fs::File::open(fmu_path(id)).ok()?).ok()?;
+    let mut xml = String::new();
+    z.by_name("modelDescription.xml")
+        .ok()?
+        .read_to_string(&mut xml)
+        .ok()?;
+    let attr = |s: &str, name: &str| -> Option<String> {
+        let start = s.find(&format!(" {name}=\""))? + name.len() + 3;
+        Some(s[start..start + s[start..].find('"')?].to_string())
+    };
+    let guid = CString::new(attr(&xml, "guid")?).ok()?;
+    let vrs = xml
+        .split("<ScalarVariable")
+        .skip(1)
+        .filter_map(|v| Some((attr(v, "name")?, attr(v, "valueReference")?.parse().ok()?)))
+        .collect();
+    Some((guid, vrs))
+}
+
 fn load(id: &str) -> (Option<libloading::Library>, Fns, &'static str) {
     let fmu = fmu_path(id);
     if let Ok(f) = std::fs::File::open(&fmu) {
@@ -718,7 +740,22 @@ fn main() {
         let (uri, mech) = file_fmu(FILE_SLE3).expect("TripleSLE_file.fmu packaged");
         return count_steps(n, mech, Some(&uri));
     }
-    benches();
+    // SCREWFMU_BENCH_GROUP=<name>: that group alone (the other groups' setup instantiates FMUs
+    // with today's GUIDs, which an older build's FMUs refuse).
+    let groups: [(&str, fn(&mut Criterion)); 7] = [
+        ("bench", bench),
+        ("engine", engine),
+        ("torque", torque),
+        ("bus", bus),
+        ("call_cost", call_cost),
+        ("bench_file", bench_file),
+        ("all", |_| benches()),
+    ];
+    let only = std::env::var("SCREWFMU_BENCH_GROUP").unwrap_or_else(|_| "all".into());
+    match groups.iter().find(|(name, _)| *name == only) {
+        Some((_, run)) => run(&mut Criterion::default().configure_from_args()),
+        None => panic!("SCREWFMU_BENCH_GROUP: one of {:?}", groups.map(|g| g.0)),
+    }
     Criterion::default().configure_from_args().final_summary();
 }
 
@@ -726,15 +763,42 @@ fn main() {
 /// (`fmi2LastSuccessfulTime`) and `fmi2GetReal` of one output on an initialized TripleSLE,
 /// and the same `fmi2GetRealStatus` from two threads at once, each on its own instance (wall
 /// time per call and thread: a global lock would show here).
+///
+/// The GUID and value references come from the FMU's own `modelDescription.xml`, so that the
+/// group also runs on FMUs of an older build (`SCREWFMU_BENCH_FMUS`) whose variable table differs.
 fn call_cost(c: &mut Criterion) {
     let mech = MechanismKind::TripleSle.mechanism();
     let (_lib, f, what) = load(&mech.model_identifier);
     eprintln!("fmi2_step calls: TripleSLE: using the {what}");
     let table = VariableTable::new(mech);
-    let guid = CString::new(description::guid(&table)).unwrap();
-    let angle = [table.by_name("angle").unwrap().vr];
-    let a = torque_instance(&f, &table, &guid, &[], None);
-    let b = torque_instance(&f, &table, &guid, &[], None);
+    let (guid, vrs) = fmu_description(&table.mechanism.model_identifier).unwrap_or_else(|| {
+        let vrs = table.vars.iter().map(|v| (v.name.clone(), v.vr)).collect();
+        (CString::new(description::guid(&table)).unwrap(), vrs)
+    });
+    let angle = [vrs["angle"]];
+    let instance = || {
+        let name = CString::new("bench").unwrap();
+        // SAFETY: the FMI calling sequence with valid arguments.
+        unsafe {
+            let comp = (f.inst)(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                null(),
+                null(),
+                0,
+                0,
+            );
+            assert!(!comp.is_null());
+            assert_eq!((f.seti)(comp, &vrs["driveMode"], 1, &1), fmi2OK);
+            assert_eq!((f.setup)(comp, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!((f.enter)(comp), fmi2OK);
+            let s = (f.exit)(comp);
+            assert!(s == fmi2OK || s == fmi2Warning);
+            comp
+        }
+    };
+    let (a, b) = (instance(), instance());
     let mut g = c.benchmark_group("FMI call");
     let mut t = 0.0;
     g.bench_function("fmi2GetRealStatus(fmi2LastSuccessfulTime)", |bch| {

@@ -170,6 +170,17 @@ def main():
     print(f"MuJoCo RK4 1 ms, 1000 steps reading the angle: best of {args.repeat}: "
           f"{best * 1e3:.2f} ms ({best * 1e3:.2f} us per step); beta(1 s) = {beta!r}, "
           f"|beta - reference| = {abs(beta - args.reference):.2e} rad")
+    # The same 1000 steps in one call (no Python between the steps): MuJoCo's own cost.
+    best_n = float("inf")
+    for _ in range(args.repeat):
+        mujoco.mj_resetData(model, data)
+        data.qpos[:] = qpos0
+        data.qfrc_applied[dof_a] = args.torque
+        t0 = time.perf_counter()
+        mujoco.mj_step(model, data, nstep=1000)
+        best_n = min(best_n, time.perf_counter() - t0)
+    print(f"MuJoCo RK4 1 ms, the 1000 steps in one mj_step call: best of {args.repeat}: "
+          f"{best_n * 1e3:.2f} ms; beta(1 s) = {BETA_FILE + data.qpos[qa]!r}")
 
 
 if __name__ == "__main__":
