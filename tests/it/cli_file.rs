@@ -619,9 +619,103 @@ fn help_lists_the_file_commands() {
         "screwfmu deploy FILE [--out DIR]",
         "screwfmu describe sle3 [--out FILE]",
         "screwfmu describe hoop [--n N] [--part PART] [--out FILE]",
+        "screwfmu view FILE [--out X.html] [--csv FILE]",
         "docs/mechanism-files.md",
         "OUTPUT of deploy FILE",
     ] {
         assert!(h.contains(s), "'{s}' missing from --help:\n{h}");
     }
+}
+
+#[test]
+fn view_of_every_example_file_writes_its_3d_page_and_a_bad_file_is_one_line_with_exit_2() {
+    let dir = scratch("view-files");
+    for name in EXAMPLES {
+        let f = screwfmu::mechanisms::file::parse(
+            &std::fs::read_to_string(example(name)).unwrap(),
+            name,
+        )
+        .unwrap();
+        let a = f.assembly();
+        let out = dir.join(format!("sub/{name}.html"));
+        let o = screwfmu(&["view", &example_str(name), "--out", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        // The frames are deploy's output times of the file's default scenario.
+        let frames = f.output_times(200).len();
+        let said = stdout(&o);
+        assert!(
+            said.starts_with(&format!(
+                "wrote {}: the 3D view of {} ({} bodies), {frames} frames from t = 0 s to ",
+                out.display(),
+                a.name,
+                a.bodies.len()
+            )),
+            "{name}: {said}"
+        );
+        let html = std::fs::read_to_string(&out).unwrap();
+        assert!(html.contains("<canvas id=\"v3d-canvas\""), "{name}");
+        assert!(
+            html.contains(&format!(
+                "{} bodies, {} revolute joints, drive joint {}, DOF 1",
+                a.bodies.len(),
+                a.joints.len(),
+                a.joints[a.drive.index()].name
+            )),
+            "{name}"
+        );
+    }
+    // The drive angles of a CSV that `deploy FILE` writes (its `angle` column).
+    let bennett = example_str("bennett.toml");
+    let csv = dir.join("m.csv");
+    let page = dir.join("m.html");
+    std::fs::write(&csv, "time [s],angle [rad]\n0,0.7\n1,1.0\n2,1.3\n").unwrap();
+    let o = screwfmu(&[
+        "view",
+        &bennett,
+        "--csv",
+        csv.to_str().unwrap(),
+        "--out",
+        page.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("3 frames from t = 0 s to 2 s"));
+    std::fs::write(&csv, "time,angle\n0,0.7\n1,3.5\n").unwrap();
+    assert_usage_error(
+        &[
+            "view",
+            &bennett,
+            "--csv",
+            csv.to_str().unwrap(),
+            "--out",
+            page.to_str().unwrap(),
+        ],
+        &["--csv", "outside the admissible range"],
+    );
+    // Bad files: a DOF-2 mechanism, a syntax error, no such file; an option of another command.
+    let five = dir.join("fivebar.toml");
+    std::fs::write(&five, FIVE_BAR).unwrap();
+    let broken = dir.join("broken.toml");
+    std::fs::write(
+        &broken,
+        std::fs::read_to_string(example("bennett.toml"))
+            .unwrap()
+            .replace("angle = 0.7", "angle = = 0.7"),
+    )
+    .unwrap();
+    let missing = dir.join("nosuch.toml");
+    let out = dir.join("bad.html");
+    let out = out.to_str().unwrap();
+    for (file, says) in [
+        (five.to_str().unwrap(), "the mechanism has DOF 2"),
+        (broken.to_str().unwrap(), ":19:9: not valid TOML"),
+        (missing.to_str().unwrap(), "cannot read mechanism file"),
+    ] {
+        assert_usage_error(&["view", file, "--out", out], &[says]);
+    }
+    assert_usage_error(
+        &["view", &bennett, "--n", "6"],
+        &["option --n does not apply to 'screwfmu view FILE'"],
+    );
+    assert!(!Path::new(out).exists(), "no page for a bad file");
+    let _ = std::fs::remove_dir_all(&dir);
 }

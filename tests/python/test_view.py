@@ -161,7 +161,7 @@ def fmu_poses(ident, bodies):
     }
 
 
-@pytest.mark.parametrize("ident", MECHANISMS)
+@pytest.mark.parametrize("ident", MECHANISMS + ["Bennett"])  # Bennett: a mechanism file's FMU
 def test_the_fmu_page_shows_the_mechanism_moving_in_3d(browser, ident, tmp_path):
     path = page_of(ident, tmp_path)
     load_cleanly(browser, path)
@@ -224,3 +224,14 @@ def test_the_cli_page_of_a_deploy_csv_follows_its_angles(browser, tmp_path):
     load_cleanly(browser, out)
     t0, t1, _ = check_view(browser, "cli_csv", Shots(tmp_path))
     assert (t0, t1) == (0, 2)
+
+
+def test_the_cli_page_of_a_mechanism_file_shows_it_moving_in_3d(browser, tmp_path):
+    out = tmp_path / "bennett.html"
+    example = ROOT / "examples" / "mechanisms" / "bennett.toml"
+    r = subprocess.run([screwfmu_bin(), "view", str(example), "--out", str(out)], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    load_cleanly(browser, out)
+    t0, t1, _ = check_view(browser, "cli_bennett", Shots(tmp_path))
+    assert (t0, t1) == (0, 5)  # the file's [scenario] duration
+    assert "DOF 1" in browser.evaluate("document.body.innerText")

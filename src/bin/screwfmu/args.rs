@@ -131,6 +131,12 @@ pub const COMMANDS: &[CommandSpec] = &[
         mech: Mech::Hoop,
         summary: "the self-contained HTML page with the 3D view of the double-hoop truss moving through its default scenario or a CSV's drive angles",
     },
+    CommandSpec {
+        verb: Verb::View,
+        mech: Mech::File,
+        summary: "the self-contained HTML page with the 3D view of a mechanism file's mechanism moving through its default \
+                  scenario (placed by loop closure) or a CSV's drive angles; the mechanism must have DOF 1",
+    },
 ];
 
 const MOBILITY_SLE3: (Verb, Mech) = (Verb::Mobility, Mech::Sle3);
@@ -143,6 +149,7 @@ const DESCRIBE_SLE3: (Verb, Mech) = (Verb::Describe, Mech::Sle3);
 const DESCRIBE_HOOP: (Verb, Mech) = (Verb::Describe, Mech::Hoop);
 const VIEW_SLE3: (Verb, Mech) = (Verb::View, Mech::Sle3);
 const VIEW_HOOP: (Verb, Mech) = (Verb::View, Mech::Hoop);
+const VIEW_FILE: (Verb, Mech) = (Verb::View, Mech::File);
 
 /// The options.
 pub const FLAGS: &[FlagSpec] = &[
@@ -196,13 +203,13 @@ pub const FLAGS: &[FlagSpec] = &[
     FlagSpec {
         name: "--out",
         value: "X.html",
-        commands: &[VIEW_SLE3, VIEW_HOOP],
+        commands: &[VIEW_SLE3, VIEW_HOOP, VIEW_FILE],
         help: "the page to write (its directory is created if missing)",
     },
     FlagSpec {
         name: "--csv",
         value: "FILE",
-        commands: &[VIEW_SLE3, VIEW_HOOP],
+        commands: &[VIEW_SLE3, VIEW_HOOP, VIEW_FILE],
         help: "a CSV of screwfmu deploy or of an FMU run whose time ('time' or 't') and drive-angle \
                ('beta', 'theta', 'angle' or 'q') columns give the motion to show; without it, the \
                default scenario",
@@ -311,7 +318,7 @@ pub enum Command {
         /// Where to write the file; `None`: stdout.
         out: Option<PathBuf>,
     },
-    /// `view sle3|hoop`.
+    /// `view sle3|hoop|FILE`.
     View(crate::view::ViewArgs),
 }
 
@@ -440,23 +447,22 @@ pub fn parse(args: &[String]) -> Result<Command, CliError> {
             part: part()?,
             out: parse_file_out(get("--out"))?,
         },
-        (Verb::View, m @ (Mech::Sle3 | Mech::Hoop)) => {
-            let hoop = m == Mech::Hoop;
+        (Verb::View, m) => {
+            use crate::view::Source;
+            let (source, default_out) = match m {
+                Mech::Sle3 => (Source::Sle3, "out/view/sle3.html".to_string()),
+                Mech::Hoop => (Source::Hoop(n), "out/view/hoop.html".to_string()),
+                Mech::File => {
+                    let stem = path()
+                        .file_stem()
+                        .map_or("mechanism".into(), |s| s.to_string_lossy().into_owned());
+                    (Source::File(path()), format!("out/view/{stem}.html"))
+                }
+            };
             Command::View(crate::view::ViewArgs {
-                source: if hoop {
-                    crate::view::Source::Hoop(n)
-                } else {
-                    crate::view::Source::Sle3
-                },
+                source,
                 csv: get("--csv").map(PathBuf::from),
-                out: parse_out(
-                    get("--out"),
-                    if hoop {
-                        "out/view/hoop.html"
-                    } else {
-                        "out/view/sle3.html"
-                    },
-                )?,
+                out: parse_out(get("--out"), &default_out)?,
             })
         }
         (verb, mech) => {
@@ -771,7 +777,9 @@ fn default_of(flag: &FlagSpec) -> String {
     let hoop = screwfmu::mechanisms::double_hoop::DoubleHoopParams::default();
     match (flag.name, flag.value) {
         ("--out", "FILE") => return "stdout".into(),
-        ("--out", "X.html") => return "out/view/sle3.html or out/view/hoop.html".into(),
+        ("--out", "X.html") => {
+            return "out/view/sle3.html, out/view/hoop.html or out/view/<FILE's stem>.html".into();
+        }
         ("--out", _) => return "out/sle3, out/hoop or out/<FILE's stem>".into(),
         ("--angle", _) => return "the file's drive.angle".into(),
         _ => {}
@@ -836,6 +844,22 @@ mod tests {
         assert_eq!(steps(2.0, 0.001), Some(2000));
         assert_eq!(steps(2.0, 2.0), Some(1));
         assert_eq!(steps(2.0, 0.3), None);
+    }
+
+    #[test]
+    fn view_of_a_file_writes_out_view_stem_html_by_default() {
+        let file = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/examples/mechanisms/bennett.toml"
+        );
+        assert_eq!(
+            parse(&argv(&format!("view {file}"))).unwrap(),
+            Command::View(crate::view::ViewArgs {
+                source: crate::view::Source::File(PathBuf::from(file)),
+                csv: None,
+                out: PathBuf::from("out/view/bennett.html"),
+            })
+        );
     }
 
     #[test]

@@ -9,7 +9,7 @@
 //! screwfmu deploy FILE [--out DIR]
 //! screwfmu describe sle3 [--out FILE]
 //! screwfmu describe hoop [--n N] [--part PART] [--out FILE]
-//! screwfmu view sle3|hoop [--n N] [--csv FILE] [--out X.html]
+//! screwfmu view sle3|hoop|FILE [--n N] [--csv CSV] [--out X.html]
 //! ```
 //! Modules: `args` (the command and option tables, parsing, `--help`), `error` (the one error
 //! type and its exit codes), `sle3` (the triple-SLE commands), `hoop` (the double hoop's),

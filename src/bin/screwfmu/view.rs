@@ -1,5 +1,6 @@
-//! `screwfmu view sle3|hoop [--n N] [--csv CSV] [--out X.html]`: the self-contained page with the
-//! 3D view of a mechanism moving ([`screwfmu::view`], the view of the FMUs' documentation).
+//! `screwfmu view sle3|hoop|FILE [--n N] [--csv CSV] [--out X.html]`: the self-contained page
+//! with the 3D view of a mechanism moving ([`screwfmu::view`], the view of the FMUs'
+//! documentation); FILE is a mechanism file (SPEC §5), placed by loop closure.
 //!
 //! The motion is the mechanism's default scenario at the output times of `deploy`, or the rows
 //! of a CSV that `screwfmu deploy` or an FMU run wrote: its time column (`time` or `t`) and its
@@ -22,6 +23,8 @@ pub enum Source {
     Sle3,
     /// The double hoop of `n` sides (SPEC §2); `None`: 12.
     Hoop(Option<u32>),
+    /// A mechanism file (SPEC §5); it must have DOF 1, as for `deploy FILE`.
+    File(PathBuf),
 }
 
 /// Arguments of `screwfmu view`.
@@ -35,7 +38,8 @@ pub struct ViewArgs {
     pub out: PathBuf,
 }
 
-/// The model, its default motion `(times, angles)` and a line on what it is.
+/// The model, its default motion `(times, angles)`, a line on what it is and the names of its
+/// drive-angle column in a CSV (besides `angle` and `q`).
 type Built = (Model, Vec<f64>, Vec<f64>, String, &'static [&'static str]);
 
 fn build(source: &Source) -> Result<Built, CliError> {
@@ -69,6 +73,23 @@ fn build(source: &Source) -> Result<Built, CliError> {
                 p.sides
             );
             Ok((model, times, angles, about, &["theta"]))
+        }
+        Source::File(path) => {
+            let f = crate::file::read(path)?;
+            let model = f
+                .build_for_motion()
+                .map_err(|e| CliError::Input(e.to_string()))?;
+            let times = f.output_times(crate::file::INTERVALS);
+            let angles = times.iter().map(|&t| f.motion(t).0).collect();
+            let a = f.assembly();
+            let about = format!(
+                "mechanism file '{}' ({} bodies, {} revolute joints, drive joint {}, DOF 1)",
+                f.origin(),
+                a.bodies.len(),
+                a.joints.len(),
+                a.joints[a.drive.index()].name
+            );
+            Ok((model, times, angles, about, &[]))
         }
     }
 }
