@@ -4,6 +4,10 @@
 
 use plotters::prelude::*;
 use screwfmu::fmi2::description;
+use screwfmu::fmi2::unit::MECHANISM_FILE;
+use screwfmu::kinematics;
+use screwfmu::mechanisms::catalogue::Source;
+use screwfmu::model::{Data, Model};
 use screwfmu::sim::{BODY_QUANTITIES, Simulation, slot};
 use screwfmu::variables::{Causality, VarType, VariableTable};
 use screwfmu::view::{self, Page, Trajectory, escape as esc};
@@ -110,7 +114,7 @@ fn plot_svg(rows: &[[f64; 5]], symbol: &str) -> Result<String, String> {
 }
 
 /// The default scenario's motion at the default experiment's output points.
-fn default_motion(table: &VariableTable) -> Result<(screwfmu::model::Model, Trajectory), String> {
+fn default_motion(table: &VariableTable) -> Result<(Model, Trajectory), String> {
     let m = &table.mechanism;
     let model = m.build(&m.default_values()).map_err(|e| e.to_string())?;
     let n = ((m.stop_time - m.start_time) / m.step_size).round() as usize;
@@ -146,6 +150,93 @@ fn platforms_html(platforms: &[String]) -> String {
     )
 }
 
+/// A mechanism file's bodies (mass, the joints that touch them) and joints (the two bodies,
+/// the drive).
+fn bodies_and_joints_html(model: &Model) -> String {
+    let mut h = String::new();
+    let name = |b: screwfmu::graph::BodyId| esc(&model.bodies[b.index()].name);
+    let _ = writeln!(
+        h,
+        "<h3>Bodies ({})</h3><table><tr><th>body</th><th>mass (kg)</th>\
+         <th>joints</th></tr>",
+        model.nbodies()
+    );
+    for (k, b) in model.bodies.iter().enumerate() {
+        let joints: Vec<String> = model
+            .joints
+            .iter()
+            .filter(|j| j.parent.index() == k || j.child.index() == k)
+            .map(|j| format!("<code>{}</code>", esc(&j.name)))
+            .collect();
+        let fixed = if k == model.fixed.index() {
+            " (fixed: the base)"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            h,
+            "<tr><td><code>{}</code>{fixed}</td><td>{}</td><td>{}</td></tr>",
+            esc(&b.name),
+            b.mass,
+            joints.join(", ")
+        );
+    }
+    let _ = writeln!(h, "</table>");
+    let _ = writeln!(
+        h,
+        "<h3>Revolute joints ({})</h3><table><tr><th>joint</th><th>first body</th>\
+         <th>second body (turns relative to the first)</th></tr>",
+        model.njoints()
+    );
+    for (k, j) in model.joints.iter().enumerate() {
+        let drive = if k == model.drive.index() {
+            " (drive)"
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            h,
+            "<tr><td><code>{}</code>{drive}</td><td><code>{}</code></td><td><code>{}</code></td></tr>",
+            esc(&j.name),
+            name(j.parent),
+            name(j.child)
+        );
+    }
+    let _ = writeln!(h, "</table>");
+    h
+}
+
+/// The mobility at drive angle `q` by the rank of the screw constraint matrix (SPEC §1's
+/// method), in words and as `screwfmu mobility` prints it.
+fn mobility_html(model: &Model, q: f64) -> Result<String, String> {
+    let data = Data::new(model);
+    let r =
+        kinematics::mobility(model, &data, q).map_err(|e| format!("mobility at q = {q}: {e}"))?;
+    let mut h = String::new();
+    let _ = writeln!(
+        h,
+        "<h2>Mobility</h2><p>At the default scenario's start (drive angle {q} rad): {} bodies, \
+         {} revolute joints, {} independent loop{}; the screw constraint matrix of the loops \
+         ({} rows × {} joints) has rank {}, so the DOF is {} − {} = <b>{}</b> with {} redundant \
+         constraints (the Grübler–Kutzbach count, blind to the special geometry, is {}). This \
+         is the <code>dof</code> output.</p><pre>{}</pre>",
+        r.bodies,
+        r.joints,
+        r.loops,
+        if r.loops == 1 { "" } else { "s" },
+        r.rows,
+        r.joints,
+        r.rank,
+        r.joints,
+        r.rank,
+        r.dof,
+        r.redundant,
+        r.gruebler_kutzbach,
+        esc(&r.to_string())
+    );
+    Ok(h)
+}
+
 /// The page: the 3D view of the default scenario, then the description of the model.
 pub fn index_html(table: &VariableTable, platforms: &[String]) -> Result<String, String> {
     let m = &table.mechanism;
@@ -160,16 +251,41 @@ pub fn index_html(table: &VariableTable, platforms: &[String]) -> Result<String,
         esc(&description::guid(table))
     );
     let _ = writeln!(h, "{}", platforms_html(platforms));
-    let _ = writeln!(h, "<h2>Mechanism</h2><pre>{}</pre>", esc(&m.sketch));
+    let _ = writeln!(h, "<h2>Mechanism</h2>");
+    match &m.source {
+        Source::File { digest } => {
+            let _ = writeln!(
+                h,
+                "<p>From a mechanism file (SPEC §5), shipped verbatim as \
+                 <code>resources/{}</code> (content digest <code>{}</code>, covered by the GUID), \
+                 which the binary reads at <code>fmi2Instantiate</code>; every configuration is \
+                 placed by loop closure from the one the file describes.</p>",
+                esc(MECHANISM_FILE),
+                esc(digest)
+            );
+            h.push_str(&bodies_and_joints_html(&model));
+        }
+        Source::BuiltIn(_) => {
+            let _ = writeln!(h, "<pre>{}</pre>", esc(&m.sketch));
+        }
+    }
+    h.push_str(&mobility_html(&model, (m.scenario)(m.start_time).0)?);
     let _ = writeln!(
         h,
         "<h2>How it steps</h2><p>Motion-driven (<code>driveMode = 0</code>, the default): set \
          <code>angle_in</code>, <code>speed_in</code>, <code>accel_in</code> at the start of a \
          step (time t<sub>c</sub>); <code>fmi2DoStep(t<sub>c</sub>, h)</code> carries that motion \
-         to t<sub>c</sub> + h as q = angle_in + speed_in·h + ½·accel_in·h², q̇ = speed_in + \
-         accel_in·h, q̈ = accel_in, and evaluates every output there, so the output angle matches \
-         a smooth command to O(h³). Outputs change only in <code>fmi2DoStep</code>. Drive angle \
-         {}: admissible {}. Positive torque does positive work when the angle grows.</p>",
+         to t<sub>c</sub> + h as its Taylor polynomial q = angle_in + speed_in·h + \
+         accel_in·h²/2 + j·h³/6 + s·h⁴/24 and evaluates every output there. The jerk j and snap \
+         s are the derivatives of <code>accel_in</code> given by \
+         <code>fmi2SetRealInputDerivatives</code> (exact for inputs of degree ≤ 4), else j is \
+         estimated from the previous step's inputs (s = 0; none at the first step, after \
+         <code>fmi2Reset</code> or a jump of the inputs), so the output angle matches a smooth \
+         command to O(h⁴), <code>accel</code> and <code>torque</code> to O(h²). Inputs set \
+         after a step are direct feedthrough: the outputs read next are evaluated at them (a \
+         host that sets the exact inputs at t reads the exact outputs at t); the step means \
+         <code>base.mean*</code> describe the step just completed. Drive angle {}: admissible \
+         {}. Positive torque does positive work when the angle grows.</p>",
         m.drive_symbol, m.drive_range_doc
     );
     let _ = writeln!(

@@ -8,6 +8,7 @@ import subprocess
 import sys
 import tomllib
 import zipfile
+from html.parser import HTMLParser
 from pathlib import Path
 
 import numpy as np
@@ -128,3 +129,61 @@ def test_free_torque_driven_motion_conserves_energy(example):
     scale = max(np.max(np.abs(res["kineticEnergy"])), np.max(np.abs(res["potentialEnergy"])), 1e-12)
     assert np.max(np.abs(e[quiet] - e[0])) <= 1e-7 * scale, np.max(np.abs(e[quiet] - e[0])) / scale
     assert np.ptp(res["angle"][quiet]) > 0.0
+
+
+class _Text(HTMLParser):
+    """The visible text of a page: everything outside <script> and <style>."""
+
+    def __init__(self):
+        super().__init__()
+        self.parts, self.skip = [], 0
+
+    def handle_starttag(self, tag, attrs):
+        self.skip += tag in ("script", "style")
+
+    def handle_endtag(self, tag):
+        self.skip -= tag in ("script", "style")
+
+    def handle_data(self, data):
+        if not self.skip:
+            self.parts.append(data)
+
+
+def page_text(html):
+    p = _Text()
+    p.feed(html)
+    return " ".join(" ".join(p.parts).split())
+
+
+@pytest.mark.parametrize("example", EXAMPLES, ids=IDS)
+def test_the_documentation_page_describes_the_files_mechanism(example):
+    """documentation/index.html names every body and joint of the file, the drive, and gives
+    the mobility by the screw rank (rank, DOF 1, redundant constraints), with the stepping rule
+    of today's FMU (jerk, direct feedthrough), not the older held-acceleration claims."""
+    with open(example, "rb") as f:
+        spec = tomllib.load(f)
+    with zipfile.ZipFile(fmu_of(example)) as z:
+        html = z.read("documentation/index.html").decode()
+    text = page_text(html)
+    bodies = [b["name"] for b in spec["body"]]
+    joints = [j["name"] for j in spec["joint"]]
+    assert f"Bodies ({len(bodies)})" in text and f"Revolute joints ({len(joints)})" in text
+    for b in bodies:
+        fixed = " (fixed: the base)" if b == spec["fixed"] else ""
+        assert f"<tr><td><code>{b}</code>{fixed}</td>" in html, b
+    for j in spec["joint"]:
+        drive = " (drive)" if j["name"] == spec["drive"]["joint"] else ""
+        first, second = j["bodies"]
+        row = f"<tr><td><code>{j['name']}</code>{drive}</td><td><code>{first}</code></td><td><code>{second}</code></td></tr>"
+        assert row in html, j["name"]
+    loops = len(joints) - len(bodies) + 1
+    rank = len(joints) - 1  # DOF 1
+    assert (
+        f"{len(bodies)} bodies, {len(joints)} revolute joints, {loops} independent loop{'' if loops == 1 else 's'}; the screw constraint "
+        f"matrix of the loops ({6 * loops} rows × {len(joints)} joints) has rank {rank}, so the DOF is "
+        f"{len(joints)} − {rank} = 1 with {6 * loops - rank} redundant constraints"
+    ) in text, text[:3000]
+    assert "resources/mechanism.toml" in text
+    assert "estimated from the previous step's inputs" in text and "direct feedthrough" in text
+    for stale in ("Outputs change only", "O(h³)"):
+        assert stale not in text, stale
