@@ -291,7 +291,7 @@ def main(argv):
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="kind", required=True)
     m = sub.add_parser("mast", help="a planar lazy-tongs mast of N SLEs")
-    m.add_argument("--name", default="LazyTongs4")
+    m.add_argument("--name", help="modelIdentifier (default LazyTongs<SLES>)")
     m.add_argument("--sles", type=int, default=4, help="number of SLEs (>= 1; default 4)")
     m.add_argument("--half-length", type=float, default=0.5, help="half bar length l, m (0.5)")
     m.add_argument("--mass", type=float, default=0.5, help="mass of a bar, kg (0.5)")
@@ -300,7 +300,7 @@ def main(argv):
     m.add_argument("--duration", type=float, default=10.0, help="scenario's duration, s (10)")
     m.add_argument("--g", type=float, default=9.8, help="gravity along -z, m/s^2 (9.8)")
     r = sub.add_parser("ring", help="a planar ring of N angulated (polar) scissor units")
-    r.add_argument("--name", default="HobermanRing6")
+    r.add_argument("--name", help="modelIdentifier (default HobermanRing<UNITS>)")
     r.add_argument("--units", type=int, default=6, help="number of units N (>= 3; default 6)")
     r.add_argument("--arm", type=float, default=0.5, help="arm length of a kinked bar, m (0.5)")
     r.add_argument("--mass", type=float, default=0.3, help="mass of a kinked bar, kg (0.3)")
@@ -322,6 +322,10 @@ def main(argv):
     for p in (m, r, b):
         p.add_argument("--out", help="file to write (default: stdout)")
     o = ap.parse_args(argv)
+    if o.kind == "mast" and o.name is None:
+        o.name = "LazyTongs%d" % o.sles
+    if o.kind == "ring" and o.name is None:
+        o.name = "HobermanRing%d" % o.units
     problem = check(o)
     if problem:
         ap.exit(2, "generate.py %s: %s\n" % (o.kind, problem))
