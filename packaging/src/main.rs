@@ -672,7 +672,8 @@ fn run_tests() -> Res<()> {
     let py = venv_python()?;
     ensure_chromium()?;
     run(
-        Command::new(py).args(["-m", "pytest", "tests/python", "-q"]),
+        // `--durations`: the slowest tests in the log, to keep CI's time in view.
+        Command::new(py).args(["-m", "pytest", "tests/python", "-q", "--durations=15"]),
         "pytest tests/python",
     )?;
     extras::fmi_crate_tests()?;
