@@ -92,6 +92,9 @@ fn file_fmu(id: &str) -> Option<(CString, screwfmu::sim::Mechanism)> {
     Some((uri, mech))
 }
 
+/// A criterion group's function.
+type Group = fn(&mut Criterion);
+
 /// The GUID and the value references by name of the packaged FMU `<id>.fmu`, from its own
 /// `modelDescription.xml` (for an A/B against a build whose variable table is not today's).
 fn fmu_description(id: &str) -> Option<(CString, std::collections::HashMap<String, u32>)> {
@@ -742,7 +745,7 @@ fn main() {
     }
     // SCREWFMU_BENCH_GROUP=<name>: that group alone (the other groups' setup instantiates FMUs
     // with today's GUIDs, which an older build's FMUs refuse).
-    let groups: [(&str, fn(&mut Criterion)); 7] = [
+    let groups: [(&str, Group); 7] = [
         ("bench", bench),
         ("engine", engine),
         ("torque", torque),
