@@ -87,7 +87,8 @@ fn file_fmu(id: &str) -> Option<(CString, screwfmu::sim::Mechanism)> {
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join(MECHANISM_FILE), &bytes).unwrap();
     let f = file::parse_bytes(&bytes, "resources/mechanism.toml").unwrap();
-    let mech = screwfmu::sim::Mechanism::from_file(&f, catalogue::content_digest(&bytes));
+    let model = f.build_for_motion().unwrap();
+    let mech = screwfmu::sim::Mechanism::from_file(&f, model, catalogue::content_digest(&bytes));
     let uri = CString::new(format!("file://{}", dir.display())).unwrap();
     Some((uri, mech))
 }

@@ -66,6 +66,7 @@ Run after `cargo xtask fmu`:
 
 import argparse
 import math
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -188,6 +189,7 @@ class Slave:
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.start = {v.name: v.start for v in md.modelVariables}
         self.unzipdir = extract(str(fmu_path))
+        self.owns_unzipdir = True  # removed by close()
         self.fmu = FMU2Slave(
             guid=md.guid, unzipDirectory=self.unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name
         )
@@ -229,6 +231,8 @@ class Slave:
     def close(self):
         self.fmu.terminate()
         self.fmu.freeInstance()
+        if getattr(self, "owns_unzipdir", False):
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
 def skew(v):

@@ -36,12 +36,14 @@ at the latch against latch time: what a faster deployment costs). Run after `car
 """
 
 import argparse
+import atexit
 import ctypes
 import hashlib
 import importlib
 import itertools
 import math
 import os
+import shutil
 import sys
 import tempfile
 import time
@@ -172,6 +174,7 @@ def unzip(fmu_path):
     key = str(fmu_path)
     if key not in _UNZIPPED:
         d = tempfile.mkdtemp(prefix="screwfmu-sweep-")
+        atexit.register(shutil.rmtree, d, True)  # the process's copy, removed when it exits
         with zipfile.ZipFile(fmu_path) as z:
             z.extractall(d)
         _UNZIPPED[key] = d

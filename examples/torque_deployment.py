@@ -21,6 +21,7 @@ The test suite runs it (tests/python/test_torque.py), so it cannot rot.
 
 import argparse
 import math
+import shutil
 from pathlib import Path
 
 import matplotlib
@@ -169,7 +170,14 @@ def main():
         raise SystemExit(f"{FMU} missing: run `cargo xtask fmu` first")
     md = read_model_description(str(FMU))
     unzipdir = extract(str(FMU))
+    try:
+        run(md, unzipdir, out)
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
 
+
+def run(md, unzipdir, out):
+    """The two deployments from the FMU unzipped in `unzipdir`, their CSVs and plots in `out`."""
     spring = spring_deployment(md, unzipdir)
     latched = [r for r in spring if r["deployed"]]
     if not latched:

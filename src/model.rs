@@ -12,6 +12,7 @@ use crate::graph::{Body, BodyId, GraphError, Joint, JointId, Topology};
 use crate::screw::{SpatialInertia, Twist};
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 use std::fmt;
+use std::sync::Arc;
 
 mod closure;
 
@@ -53,13 +54,14 @@ pub trait Geometry: Send + Sync + fmt::Debug {
 }
 
 /// How a model is placed at a drive angle: see [`crate::kinematics::place`].
-#[derive(Debug)]
+/// Both are immutable and shared by the clones of a model.
+#[derive(Clone, Debug)]
 pub enum Placer {
     /// A closed-form position analysis: infallible, stateless.
-    ClosedForm(Box<dyn Geometry>),
+    ClosedForm(Arc<dyn Geometry>),
     /// Loop closure from the described configuration ([`crate::kinematics::closure`]):
     /// fallible, deterministic.
-    Closure(Box<LoopClosure>),
+    Closure(Arc<LoopClosure>),
 }
 
 /// The admissible drive angles: the open interval `(min, max)`, or `(min, max]` when `max` is a
@@ -116,8 +118,9 @@ pub enum BuildError {
 }
 
 /// An immutable mechanism model. Build it with a mechanism's builder (e.g.
-/// [`crate::mechanisms::sle3::build`]) or [`Model::new`].
-#[derive(Debug)]
+/// [`crate::mechanisms::sle3::build`]) or [`Model::new`]. A clone shares the placement data
+/// (the closed form, or the loop closure's anchors).
+#[derive(Clone, Debug)]
 pub struct Model {
     /// Mechanism name.
     pub name: String,
@@ -164,7 +167,7 @@ impl Model {
             gravity,
             drive_range,
             length_scale,
-            Placer::ClosedForm(geometry),
+            Placer::ClosedForm(Arc::from(geometry)),
         )
     }
 
@@ -228,7 +231,7 @@ impl Model {
     /// Replaces the loop-closure data while the model is being built (the continuation needs
     /// the model to compute its anchors).
     pub(crate) fn set_loop_closure(&mut self, closure: LoopClosure) {
-        self.placer = Placer::Closure(Box::new(closure));
+        self.placer = Placer::Closure(Arc::new(closure));
     }
 
     /// Number of bodies, the fixed one included.

@@ -251,8 +251,8 @@ fn build_file_fmu(file: &Path, out: Option<&Path>) -> Res<PathBuf> {
 fn package_file_fmu(file: &Path, out: Option<&Path>, binary: &[u8]) -> Res<(PathBuf, Mechanism)> {
     use screwfmu::mechanisms::catalogue;
     let (f, bytes) = read_mechanism_file(file)?;
-    f.build_for_motion().map_err(|e| e.to_string())?;
-    let mech = Mechanism::from_file(&f, catalogue::content_digest(&bytes));
+    let model = f.build_for_motion().map_err(|e| e.to_string())?;
+    let mech = Mechanism::from_file(&f, model, catalogue::content_digest(&bytes));
     let table = Served::Mechanism(Box::new(mech.clone())).table();
     let id = table.model_identifier().to_string();
     let path = out.map_or_else(

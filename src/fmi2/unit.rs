@@ -279,8 +279,8 @@ impl Served {
         if let Some(bytes) = read_bounded(&mech_path, file::MAX_FILE_BYTES as u64)? {
             let origin = format!("resources/{MECHANISM_FILE}");
             let f = file::parse_bytes(&bytes, &origin).map_err(|e| e.to_string())?;
-            f.build_for_motion().map_err(|e| e.to_string())?;
-            let m = Mechanism::from_file(&f, catalogue::content_digest(&bytes));
+            let model = f.build_for_motion().map_err(|e| e.to_string())?;
+            let m = Mechanism::from_file(&f, model, catalogue::content_digest(&bytes));
             return Ok(vec![Served::Mechanism(Box::new(m))]);
         }
         let path = dir.join(MODEL_FILE);

@@ -225,7 +225,7 @@ pub fn build(a: &Assembly) -> Result<Model, BuildError> {
             symbol: "q",
         },
         a.length_scale(),
-        Placer::Closure(Box::new(closure)),
+        Placer::Closure(std::sync::Arc::new(closure)),
     )?;
     crate::kinematics::closure::follow(&mut model);
     Ok(model)

@@ -12,7 +12,7 @@
 //! - A user's mechanism file (SPEC §5), through [`Mechanism::from_file`]: an [`Assembly`]
 //!   placed by loop closure, parameters `g[1..3]`, no deployment measures.
 
-use super::assembly::{self, Assembly};
+use super::assembly::Assembly;
 use super::file::{self, MechanismFile};
 use super::params::{ParamSpec, Parameters};
 use super::{double_hoop, sle3};
@@ -287,8 +287,11 @@ impl Mechanism {
     /// (its default experiment stops one communication step early when the scenario ends at an
     /// end of the drive range, which is not an admissible configuration), no deployment
     /// measures. `digest` identifies the file's content ([`content_digest`]); it enters the
-    /// description, so the FMU's GUID covers the file.
-    pub fn from_file(file: &MechanismFile, digest: String) -> Self {
+    /// description, so the FMU's GUID covers the file. `model` is the file's model
+    /// ([`MechanismFile::build_for_motion`]): the continuation that places it ran once, and every
+    /// build of the mechanism is a clone (sharing its anchors) with the gravity of the values,
+    /// the only parameter (the placement does not depend on it).
+    pub fn from_file(file: &MechanismFile, model: Model, digest: String) -> Self {
         let a = Arc::new(file.assembly().clone());
         let scenario = *file.scenario();
         let from = a.drive_angle;
@@ -340,13 +343,13 @@ impl Mechanism {
                 },
             },
         };
-        let build_from = Arc::clone(&a);
+        let model = Arc::new(model);
         let mut m = Self::new(
             decl,
             move |t| file::cycloid(from, scenario.to, scenario.duration, t),
             move |values| {
-                let mut a = (*build_from).clone();
-                a.gravity = FileParams::default()
+                let mut model = (*model).clone();
+                model.gravity = FileParams::default()
                     .with_values(values)
                     .map_err(|e| BuildError::Parameter {
                         name: "g",
@@ -354,8 +357,15 @@ impl Mechanism {
                         reason: e.to_string(),
                     })?
                     .g;
+                if let Some(&g) = model.gravity.iter().find(|g| !g.is_finite()) {
+                    return Err(BuildError::Parameter {
+                        name: "g",
+                        value: g,
+                        reason: "must be finite".into(),
+                    });
+                }
                 Ok(Built {
-                    model: assembly::build(&a)?,
+                    model,
                     evaluator: Box::new(kinematics::GeneralPath),
                 })
             },

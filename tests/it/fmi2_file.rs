@@ -24,7 +24,8 @@ fn example(name: &str) -> PathBuf {
 /// The mechanism of an example file as the binary makes it from its resources.
 fn file_mechanism(bytes: &[u8]) -> Mechanism {
     let f = file::parse_bytes(bytes, "resources/mechanism.toml").unwrap();
-    Mechanism::from_file(&f, catalogue::content_digest(bytes))
+    let model = f.build_for_motion().unwrap();
+    Mechanism::from_file(&f, model, catalogue::content_digest(bytes))
 }
 
 /// A resource directory holding `bytes` as its mechanism file; returns its `file:` URI.
@@ -438,3 +439,40 @@ bodies = ["d", "ground"]
 point = [4.0, 0.0, 0.0]
 axis = [0.0, 0.0, 1.0]
 "#;
+
+/// A file mechanism's model is placed once, when the file is read: every build (one per
+/// `fmi2ExitInitializationMode`) is that model with the parameters' gravity, bit for bit the
+/// model `assembly::build` makes from the file with that gravity; a non-finite gravity is an
+/// error.
+#[test]
+fn issue_10_a_file_mechanisms_builds_share_its_placement_and_take_the_gravity() {
+    use screwfmu::kinematics;
+    use screwfmu::mechanisms::assembly;
+    use screwfmu::model::Data;
+    let bytes = std::fs::read(example("bennett.toml")).unwrap();
+    let f = file::parse_bytes(&bytes, "bennett.toml").unwrap();
+    let mech = file_mechanism(&bytes);
+    let mut values = mech.default_values();
+    let g = [0.5, -1.25, -3.0];
+    values[..3].copy_from_slice(&g);
+    let built = mech.build_with_evaluator(&values).unwrap();
+    let mut a = f.assembly().clone();
+    a.gravity = g.into();
+    let direct = assembly::build(&a).unwrap();
+    assert_eq!(built.model.gravity, direct.gravity);
+    let (mut d1, mut d2) = (Data::new(&built.model), Data::new(&direct));
+    for q in [0.3, 0.7, 1.9, 2.85] {
+        kinematics::update(&built.model, &mut d1, q).unwrap();
+        kinematics::update(&direct, &mut d2, q).unwrap();
+        let (qd, qdd) = (0.4, -1.1);
+        let t1 = screwfmu::dynamics::inverse_dynamics(&built.model, &d1, qd, qdd);
+        let t2 = screwfmu::dynamics::inverse_dynamics(&direct, &d2, qd, qdd);
+        assert_eq!(t1.to_bits(), t2.to_bits(), "torque at q = {q}");
+    }
+    values[1] = f64::NAN;
+    let e = mech
+        .build_with_evaluator(&values)
+        .err()
+        .expect("NaN gravity refused");
+    assert!(e.to_string().contains('g'), "{e}");
+}

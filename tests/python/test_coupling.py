@@ -7,6 +7,7 @@ Run after `cargo xtask fmu`: `pytest tests/python/test_coupling.py -q -s` (-s sh
 """
 
 import math
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -56,9 +57,10 @@ class Single:
         self.md = read_model_description(str(path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.var = {v.name: v for v in self.md.modelVariables}
+        self.unzipdir = extract(str(path))
         self.fmu = FMU2Slave(
             guid=self.md.guid,
-            unzipDirectory=extract(str(path)),
+            unzipDirectory=self.unzipdir,
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=ident,
         )
@@ -85,6 +87,7 @@ class Single:
             rows.append(self.fmu.getReal(refs))
         self.fmu.terminate()
         self.fmu.freeInstance()
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
         return np.array(rows)
 
 

@@ -11,6 +11,7 @@ Run after `cargo xtask fmu`.
 """
 
 import math
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -35,7 +36,7 @@ class Slave:
         self.md = read_model_description(path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.fmu = FMU2Slave(
-            guid=self.md.guid, unzipDirectory=extract(path), modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=ident
+            guid=self.md.guid, unzipDirectory=self.unzip(path), modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=ident
         )
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)
@@ -53,9 +54,14 @@ class Slave:
     def get(self, name):
         return self.fmu.getReal([self.vr[name]])[0]
 
+    def unzip(self, path):
+        self.unzipdir = extract(path)
+        return self.unzipdir
+
     def close(self):
         self.fmu.terminate()
         self.fmu.freeInstance()
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
 def motion(q, qd, qdd):
