@@ -15,7 +15,10 @@
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
 
+mod apt;
 mod doc;
+mod win64;
+mod wine;
 
 use screwfmu::fmi2::unit::{Served, Table};
 use screwfmu::sim::{DEFAULT_HOOP_SIDES, Mechanism, MechanismKind};
@@ -38,7 +41,12 @@ fn main() -> ExitCode {
         Some("fmu") => parse_fmu_options(&args[1..]).and_then(|o| build_fmus(&o).map(|_| ())),
         Some("run") => run_main_job(),
         Some("test") => run_tests(),
-        _ => Err("usage: cargo xtask fmu [--hoop-n N] | run | test".into()),
+        Some("test-windows") => run_windows_tests(),
+        _ => Err(
+            "usage: cargo xtask fmu [--hoop-n N] [--platforms linux64,win64] | run | test \
+             | test-windows"
+                .into(),
+        ),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
@@ -54,6 +62,8 @@ fn main() -> ExitCode {
 struct FmuOptions {
     /// N of the double hoop (None = the default, 12).
     hoop_n: Option<u32>,
+    /// The binaries to build (`--platforms`).
+    platforms: win64::Platforms,
 }
 
 fn parse_fmu_options(args: &[String]) -> Res<FmuOptions> {
@@ -70,6 +80,12 @@ fn parse_fmu_options(args: &[String]) -> Res<FmuOptions> {
                     return Err(format!("--hoop-n {n}: the hoop needs N >= 3"));
                 }
                 o.hoop_n = Some(n);
+            }
+            "--platforms" => {
+                let v = it
+                    .next()
+                    .ok_or("--platforms needs a value: linux64,win64")?;
+                o.platforms = win64::Platforms::parse(v)?;
             }
             other => return Err(format!("fmu: unknown option {other}")),
         }
@@ -128,8 +144,14 @@ fn run(cmd: &mut Command, what: &str) -> Res<()> {
 fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
     let out_dir = root().join("target/fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let so = build_binary()?;
-    let binary = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+    let binary = match o.platforms.linux64() {
+        true => {
+            let so = build_binary()?;
+            Some(std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?)
+        }
+        false => None,
+    };
+    let dll = o.platforms.dll(&root(), &reproducible_rustflags())?;
     let mut fmus = Vec::new();
     for served in units(o) {
         let model_file = served.model_file();
@@ -153,7 +175,6 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
         };
         let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
             ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
-            (format!("binaries/linux64/{id}.so"), binary.clone(), 0o755),
             ("documentation/index.html".into(), html.into_bytes(), 0o644),
             (
                 format!("resources/{}", screwfmu::fmi2::unit::MODEL_FILE),
@@ -161,6 +182,10 @@ fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
                 0o644,
             ),
         ];
+        if let Some(so) = &binary {
+            entries.push((format!("binaries/linux64/{id}.so"), so.clone(), 0o755));
+        }
+        entries.extend(dll.as_deref().map(|d| win64::entry(id, d)));
         entries.sort_by(|a, b| a.0.cmp(&b.0));
         let path = out_dir.join(format!("{id}.fmu"));
         write_zip(&path, &entries)?;
@@ -382,6 +407,17 @@ fn cli_deployments() -> Res<()> {
     Ok(())
 }
 
+/// The Windows leg of `cargo xtask test` alone: the FMUs with both binaries, `pytest
+/// tests/windows` under Wine (docs/windows.md).
+fn run_windows_tests() -> Res<()> {
+    let windows = wine::toolchain_for_tests(&root());
+    build_fmus(&FmuOptions {
+        platforms: wine::platforms(&windows),
+        ..FmuOptions::default()
+    })?;
+    wine::run_leg(&root(), &venv_python()?, windows)
+}
+
 fn run_tests() -> Res<()> {
     run(
         cargo().args(["fmt", "--all", "--check"]),
@@ -398,7 +434,11 @@ fn run_tests() -> Res<()> {
         ]),
         "cargo clippy",
     )?;
-    build_fmus(&FmuOptions::default())?;
+    let windows = wine::toolchain_for_tests(&root());
+    build_fmus(&FmuOptions {
+        platforms: wine::platforms(&windows),
+        ..FmuOptions::default()
+    })?;
     run(
         cargo().args([
             "test",
@@ -410,9 +450,10 @@ fn run_tests() -> Res<()> {
     )?;
     let py = venv_python()?;
     run(
-        Command::new(py).args(["-m", "pytest", "tests/python", "-q"]),
+        Command::new(&py).args(["-m", "pytest", "tests/python", "-q"]),
         "pytest tests/python",
     )?;
+    wine::run_leg(&root(), &py, windows)?;
     println!("xtask: all tests passed");
     Ok(())
 }

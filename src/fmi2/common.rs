@@ -421,24 +421,36 @@ impl<'a> Reader<'a> {
 }
 
 /// Decodes a `file:` URI (`file:/p`, `file:///p`, `file://localhost/p`; percent-encoded UTF-8;
-/// a trailing slash is kept) into a path. `None` for anything else.
+/// a trailing slash is kept) into a path of this platform. `None` for anything else.
+///
+/// On Windows (what `pathlib.Path.as_uri()` and other hosts pass there) `file:///C:/dir` is the
+/// drive path `C:\dir` and `file://server/share/dir` the UNC path `\\server\share\dir`.
 pub fn parse_file_uri(uri: &str) -> Option<PathBuf> {
+    file_uri_path(uri, cfg!(windows)).map(PathBuf::from)
+}
+
+/// [`parse_file_uri`]'s decoding, for a Windows (`windows`) or a POSIX host.
+fn file_uri_path(uri: &str, windows: bool) -> Option<String> {
     let rest = uri
         .get(..5)
         .filter(|s| s.eq_ignore_ascii_case("file:"))
         .map(|_| &uri[5..])?;
-    let path = if let Some(after) = rest.strip_prefix("//") {
+    let (host, path) = if let Some(after) = rest.strip_prefix("//") {
         let slash = after.find('/')?;
         let (host, p) = after.split_at(slash);
-        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-            return None;
+        if host.eq_ignore_ascii_case("localhost") {
+            ("", p)
+        } else {
+            (host, p)
         }
-        p
     } else if rest.starts_with('/') {
-        rest
+        ("", rest)
     } else {
         return None;
     };
+    if !host.is_empty() && !windows {
+        return None;
+    }
     let bytes = path.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
     let mut k = 0;
@@ -454,7 +466,24 @@ pub fn parse_file_uri(uri: &str) -> Option<PathBuf> {
             k += 1;
         }
     }
-    String::from_utf8(out).ok().map(PathBuf::from)
+    let path = String::from_utf8(out).ok()?;
+    if !windows {
+        return Some(path);
+    }
+    let b = path.as_bytes();
+    let drive = host.is_empty()
+        && b.len() >= 3
+        && b[1].is_ascii_alphabetic()
+        && b[2] == b':'
+        && b.get(3).is_none_or(|&c| c == b'/');
+    let path = if drive {
+        path[1..].to_string()
+    } else if host.is_empty() {
+        path
+    } else {
+        format!("//{host}{path}")
+    };
+    Some(path.replace('/', "\\"))
 }
 
 #[cfg(test)]
@@ -477,6 +506,23 @@ mod tests {
         assert_eq!(p("http://x/y"), None);
         assert_eq!(p("file:relative"), None);
         assert_eq!(p(""), None);
+    }
+
+    #[test]
+    fn windows_file_uris_are_drive_and_unc_paths() {
+        let w = |s: &str| file_uri_path(s, true);
+        let want = |s: &str| Some(s.to_string());
+        assert_eq!(w("file:///C:/Users/a%20b/res"), want(r"C:\Users\a b\res"));
+        assert_eq!(w("file:/c:/x/"), want(r"c:\x\"));
+        assert_eq!(w("file://localhost/D:/x"), want(r"D:\x"));
+        assert_eq!(w("file:///Z:"), want("Z:"));
+        assert_eq!(w("file:///C:/tmp/%C3%A9t%C3%A9"), want(r"C:\tmp\été"));
+        assert_eq!(w("file://server/share/d"), want(r"\\server\share\d"));
+        assert_eq!(w("file:///tmp/x"), want(r"\tmp\x"));
+        assert_eq!(w("file:///C:/%zz"), None);
+        assert_eq!(w("file:C:/x"), None);
+        assert_eq!(w("http://x/C:/y"), None);
+        assert_eq!(file_uri_path("file:///C:/x", false), want("/C:/x"));
     }
 
     #[test]

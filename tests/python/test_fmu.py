@@ -96,10 +96,12 @@ def test_zip_is_a_proper_fmu(ident):
     with zipfile.ZipFile(fmu_file(ident)) as z:
         names = z.namelist()
         assert names == sorted(names)
-        assert set(names) == {
+        # the win64 DLL is there when the Windows toolchain is (tests/windows checks it)
+        assert set(names) - {f"binaries/win64/{ident}.dll"} == {
             "modelDescription.xml",
             f"binaries/linux64/{ident}.so",
             "documentation/index.html",
+            "resources/model.toml",
         }
         assert all(i.date_time == (1980, 1, 1, 0, 0, 0) for i in z.infolist())
         assert z.read("modelDescription.xml").decode() == (ROOT / "modelDescription" / f"{ident}.xml").read_text()
