@@ -59,7 +59,8 @@ def test_zip_holds_the_committed_description(fmu_path):
     with zipfile.ZipFile(fmu_path) as z:
         names = z.namelist()
         assert names == sorted(names)
-        assert set(names) == {
+        # the win64 DLL is there when the Windows toolchain is (tests/windows checks it)
+        assert set(names) - {f"binaries/win64/{IDENT}.dll"} == {
             "modelDescription.xml",
             f"binaries/linux64/{IDENT}.so",
             "documentation/index.html",
