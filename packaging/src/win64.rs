@@ -280,26 +280,40 @@ impl Platforms {
     /// [`Platforms::Available`] without the toolchain, `None` after a one-line note that says
     /// how to install it.
     pub fn dll(self, root: &Path, rustflags: &str) -> Res<Option<Vec<u8>>> {
+        self.dll_from(Toolchain::find, |tc| tc.build(root, rustflags))
+    }
+
+    /// [`Self::dll`] with the toolchain from `find`, the DLL from `build`.
+    fn dll_from(
+        self,
+        find: impl FnOnce() -> Res<Toolchain>,
+        build: impl FnOnce(&Toolchain) -> Res<Vec<u8>>,
+    ) -> Res<Option<Vec<u8>>> {
         let required = match self {
             Platforms::Listed { win64: false, .. } => return Ok(None),
             Platforms::Listed { win64: true, .. } => true,
             Platforms::Available => false,
         };
-        match Toolchain::find() {
-            Ok(tc) => tc.build(root, rustflags).map(Some),
+        match find() {
+            Ok(tc) => build(&tc).map(Some),
             Err(e) if required => Err(format!(
                 "win64: {e}; install the toolchain: {}",
                 install_command()
             )),
             Err(e) => {
-                println!(
-                    "xtask: no win64 binaries ({e}): install the toolchain with `{}`",
-                    install_command()
-                );
+                println!("{}", missing_note(&e));
                 Ok(None)
             }
         }
     }
+}
+
+/// The line `cargo xtask fmu` prints when it packages without the win64 binaries.
+fn missing_note(why: &str) -> String {
+    format!(
+        "xtask: no win64 binaries ({why}): install the toolchain with `{}`",
+        install_command()
+    )
 }
 
 /// The zip entry of the DLL in the FMU of `model_identifier`.
@@ -348,5 +362,25 @@ mod tests {
         assert!(Platforms::parse("win32").unwrap_err().contains("\"win32\""));
         assert!(Platforms::parse("").is_err());
         assert!(Platforms::Available.linux64());
+    }
+
+    #[test]
+    fn a_missing_toolchain_is_a_note_by_default_and_an_error_when_win64_is_asked_for() {
+        let missing = || Err::<Toolchain, _>("/usr/bin/rustc not found".to_string());
+        let never = |_: &Toolchain| -> Res<Vec<u8>> { panic!("nothing to build") };
+        assert_eq!(Platforms::Available.dll_from(missing, never), Ok(None));
+        let e = Platforms::parse("linux64,win64")
+            .unwrap()
+            .dll_from(missing, never)
+            .unwrap_err();
+        assert!(
+            e.contains("rustc not found") && e.contains(&install_command()),
+            "{e}"
+        );
+        let linux_only = Platforms::parse("linux64").unwrap();
+        let untouched = || -> Res<Toolchain> { panic!("not looked for") };
+        assert_eq!(linux_only.dll_from(untouched, never), Ok(None));
+        let note = missing_note("x");
+        assert!(!note.contains('\n') && note.contains("sudo apt-get install rustc-web cargo-web"));
     }
 }

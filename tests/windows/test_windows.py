@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from fmpy import read_model_description
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
@@ -250,9 +251,12 @@ def test_bad_input_on_windows_is_the_same_error_with_the_same_message(runs):
         assert status == 3 and messages, (label, w[label])
         assert any(text in m[2] for m in messages), (label, messages)
     assert w["valid step afterwards"][0] == 0
+    # the binary read the triple-SLE's resources/model.toml through the file: URI fmpy gives on
+    # Windows (file:///Z:/...%20%C3%BC/resources): it expects that model's GUID alone
+    own = read_model_description(str(FMU_DIR / "TripleSLE.fmu")).guid
     for label in ("wrong GUID", "another built-in model's GUID"):
         refused, messages = w[label]
-        assert refused and messages, (label, messages)
+        assert refused and any(f"(expected {own})" in m[2] for m in messages), (label, messages)
     assert w == li
 
 
