@@ -80,7 +80,7 @@ pub const PER_BODY: usize = block_len(&BODY_QUANTITIES);
 /// The coupling outputs of SPEC §4, in layout order after the bodies: in the base frame B,
 /// about its origin, SI units (see [`crate::dynamics::base`]). The mechanism's deployment
 /// measures ([`crate::mechanisms::catalogue::Mechanism::measures`]) follow them.
-pub const COUPLING_QUANTITIES: [BodyQuantity; 11] = [
+pub const COUPLING_QUANTITIES: [BodyQuantity; 17] = [
     BodyQuantity {
         name: "base.force",
         len: 3,
@@ -164,10 +164,88 @@ pub const COUPLING_QUANTITIES: [BodyQuantity; 11] = [
         description: "angular momentum of the mechanism about B's origin relative to B, base \
                       frame B",
     },
+    BodyQuantity {
+        name: "base.meanForce",
+        len: 3,
+        unit: "N",
+        order: 2,
+        description: "mean of base.force over the step just completed, end-stop impulses \
+                      included (the momentum delivered to the base over the step divided by its \
+                      length; base.force itself at initialization), base frame B",
+    },
+    BodyQuantity {
+        name: "base.meanTorque",
+        len: 3,
+        unit: "N.m",
+        order: 2,
+        description: "mean of base.torque over the step just completed, end-stop impulses \
+                      included (base.torque itself at initialization), base frame B",
+    },
+    BodyQuantity {
+        name: "base.meanBiasForce",
+        len: 3,
+        unit: "N",
+        order: 2,
+        description: "mean of base.biasForce over the step just completed, end-stop impulses \
+                      included (base.biasForce itself at initialization): connect to a bus's \
+                      force in the momentum-exact effector wiring, base frame B",
+    },
+    BodyQuantity {
+        name: "base.meanBiasTorque",
+        len: 3,
+        unit: "N.m",
+        order: 2,
+        description: "mean of base.biasTorque over the step just completed, end-stop impulses \
+                      included (base.biasTorque itself at initialization), base frame B",
+    },
+    BodyQuantity {
+        name: "meanCom",
+        len: 3,
+        unit: "m",
+        order: 0,
+        description: "mean centre of mass over the step just completed (com itself at \
+                      initialization), base frame B",
+    },
+    BodyQuantity {
+        name: "meanInertia",
+        len: 6,
+        unit: "kg.m2",
+        order: 0,
+        description: "mean inertia tensor about B's origin over the step just completed \
+                      (inertia itself at initialization), elements as inertia",
+    },
 ];
 
 /// Values of [`COUPLING_QUANTITIES`].
 pub const COUPLING_LEN: usize = block_len(&COUPLING_QUANTITIES);
+
+/// Index in [`COUPLING_QUANTITIES`] of the first step mean (`base.meanForce`); the step means
+/// ([`crate::dynamics::base::StepMean`], issue 12) are the rest of the table.
+pub const STEP_MEAN_QUANTITY: usize = 11;
+
+/// Values of the step means (the tail of [`COUPLING_QUANTITIES`] from [`STEP_MEAN_QUANTITY`]).
+pub const STEP_MEAN_LEN: usize = COUPLING_LEN - block_len_prefix(STEP_MEAN_QUANTITY);
+
+/// Values of the first `n` entries of [`COUPLING_QUANTITIES`].
+const fn block_len_prefix(n: usize) -> usize {
+    let mut k = 0;
+    let mut len = 0;
+    while k < n {
+        len += COUPLING_QUANTITIES[k].len;
+        k += 1;
+    }
+    len
+}
+
+/// The step means in their output order (the tail of [`COUPLING_QUANTITIES`]).
+pub fn step_mean_values(m: &crate::dynamics::base::StepMean) -> [f64; STEP_MEAN_LEN] {
+    let i6 = crate::dynamics::base::MassProperties::inertia6(&m.inertia);
+    let (f, n, bf, bn, c) = (m.force, m.torque, m.bias_force, m.bias_torque, m.com);
+    [
+        f.x, f.y, f.z, n.x, n.y, n.z, bf.x, bf.y, bf.z, bn.x, bn.y, bn.z, c.x, c.y, c.z, i6[0],
+        i6[1], i6[2], i6[3], i6[4], i6[5],
+    ]
+}
 
 /// Slots of the drive quantities at the start of the output layout.
 pub mod slot {
@@ -220,6 +298,12 @@ impl OutputLayout {
         self.coupling_start() + offset + i
     }
 
+    /// The slots of the step means ([`step_mean_values`] order).
+    pub fn step_mean_slots(&self) -> std::ops::Range<usize> {
+        let start = self.coupling_slot(STEP_MEAN_QUANTITY, 0);
+        start..start + STEP_MEAN_LEN
+    }
+
     /// Whether the layout is empty (never: the drive slots are always there).
     pub fn is_empty(&self) -> bool {
         false
@@ -251,5 +335,11 @@ mod tests {
             l.measures_start()
         );
         assert_eq!(PER_BODY, 19);
+        assert_eq!(
+            COUPLING_QUANTITIES[STEP_MEAN_QUANTITY].name,
+            "base.meanForce"
+        );
+        assert_eq!(STEP_MEAN_LEN, 21);
+        assert_eq!(l.step_mean_slots().end, l.measures_start());
     }
 }

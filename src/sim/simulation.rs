@@ -3,7 +3,7 @@
 //! [`crate::dynamics::forward`].
 
 use super::SimError;
-use super::outputs::{COUPLING_LEN, OutputLayout, PER_BODY, slot};
+use super::outputs::{COUPLING_LEN, OutputLayout, PER_BODY, slot, step_mean_values};
 use crate::dynamics;
 use crate::dynamics::base::{self, BaseMotion, CouplingSums, MassProperties};
 use crate::dynamics::forward::{self, DriveInputs, Event, ForwardConfig, ForwardState};
@@ -11,6 +11,7 @@ use crate::graph::BodyId;
 use crate::kinematics::{self, KinematicsError, MobilityReport};
 use crate::mechanisms::catalogue::{Built, Measure, Mechanism};
 use crate::model::{Data, Model};
+use crate::screw::Wrench;
 
 /// A model and its workspace, evaluating outputs at motion states.
 #[derive(Debug)]
@@ -83,12 +84,14 @@ impl Simulation {
     /// is unchanged.
     pub fn evaluate(&mut self, q: f64, qd: f64, qdd: f64, out: &mut [f64]) -> Result<(), SimError> {
         self.evaluate_moving(q, qd, qdd, &BaseMotion::default(), out)
+            .map(|_| ())
     }
 
     /// As [`Simulation::evaluate`] on a base moving with `base` (SPEC §4): the torque and the
     /// base wrench include the inertial loads of the base's motion; the kinematic outputs and
     /// the kinetic energy are relative to the base frame B. A zero `base` gives the fixed-base
-    /// outputs bit for bit.
+    /// outputs bit for bit. Returns the mass properties and momenta relative to B with their
+    /// rates (what [`base::step_mean`] takes at the ends of a step).
     pub fn evaluate_moving(
         &mut self,
         q: f64,
@@ -96,7 +99,7 @@ impl Simulation {
         qdd: f64,
         base: &BaseMotion,
         out: &mut [f64],
-    ) -> Result<(), SimError> {
+    ) -> Result<MassProperties, SimError> {
         finite("angle", q)?;
         finite("speed", qd)?;
         finite("accel", qdd)?;
@@ -160,7 +163,7 @@ impl Simulation {
         for (x, m) in measures.iter_mut().zip(&self.measures) {
             *x = (m.eval)(&data.placement);
         }
-        Ok(())
+        Ok(sums.mass_properties())
     }
 
     /// A torque-driven state at time `t0`, angle `q0` (rad) and rate `qd0` (rad/s), under
@@ -226,11 +229,17 @@ fn coupling_block(sums: &CouplingSums, base: &BaseMotion) -> [f64; COUPLING_LEN]
     let (c, cr, p, h) = (mp.com, mp.com_rate, mp.momentum, mp.angular_momentum);
     let i6 = MassProperties::inertia6(&mp.inertia);
     let ir6 = MassProperties::inertia6(&mp.inertia_rate);
-    [
+    let mut block = [0.0; COUPLING_LEN];
+    let head = [
         f.x, f.y, f.z, n.x, n.y, n.z, fb.x, fb.y, fb.z, nb.x, nb.y, nb.z, mp.mass, c.x, c.y, c.z,
         cr.x, cr.y, cr.z, i6[0], i6[1], i6[2], i6[3], i6[4], i6[5], ir6[0], ir6[1], ir6[2], ir6[3],
         ir6[4], ir6[5], p.x, p.y, p.z, h.x, h.y, h.z,
-    ]
+    ];
+    block[..head.len()].copy_from_slice(&head);
+    // Before any step the step means are the instantaneous values.
+    let mean = base::StepMean::instantaneous(&mp, &Wrench::new(n, f), &Wrench::new(nb, fb));
+    block[head.len()..].copy_from_slice(&step_mean_values(&mean));
+    block
 }
 
 fn finite(what: &'static str, value: f64) -> Result<(), SimError> {
