@@ -1,11 +1,13 @@
 //! The xtask (`cargo xtask …`, alias in `.cargo/config.toml`):
 //!
-//! - `cargo xtask fmu [--hoop-n N]`: release-builds the one FMU binary (it serves every model,
-//!   choosing by the `resources/model.toml` of the FMU it sits in) and zips it deterministically
-//!   into each FMU with its `modelDescription.xml` (rendered from the rlib: the same string as the
-//!   committed file), `resources/model.toml`, `documentation/index.html` (with the 3D view) and
-//!   `model.png`, into `target/fmu/<modelIdentifier>.fmu`; the binary without its debug info,
-//!   which stays in `target/fmu/debug/` (module `strip`).
+//! - `cargo xtask fmu [--hoop-n N | --mechanism FILE [--out PATH]] [--platforms linux64,win64]`:
+//!   release-builds the one FMU binary of each platform (it serves every model, choosing by the
+//!   `resources/model.toml` or `resources/mechanism.toml` of the FMU it sits in) and zips them
+//!   deterministically into each FMU with its `modelDescription.xml` (rendered from the rlib: the
+//!   same string as the committed file), its resources, `documentation/index.html` (with the 3D
+//!   view) and `model.png`, into `target/fmu/<modelIdentifier>.fmu`; the binaries without their
+//!   debug info, which stays in `target/` (modules `strip`, `win64`: the win64 DLL when its
+//!   toolchain is installed, else a one-line note; `--platforms` makes the listed ones required).
 //! - `cargo xtask run`: the README's main job: the FMUs, the CLI's default deployments into
 //!   `out/`, each FMU's default experiment through fmpy into `out/fmu/` (CSV and SVG plots), and
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
@@ -18,6 +20,9 @@
 //!   FMU), and the second importer's tests (`tests/fmi-crate`, the `fmi` crate; libclang-dev
 //!   installed when missing).
 //! - `cargo xtask fmi-crate`: those last tests alone (after `cargo xtask fmu`).
+//! - `cargo xtask test` ends with the Windows leg (module `wine`: the win64 binaries under Wine
+//!   with Windows fmpy, `tests/windows`), or says in one line why it skipped it;
+//!   `cargo xtask test-windows` runs that leg alone.
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
 
@@ -46,14 +51,17 @@ fn root() -> PathBuf {
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let r = match args.first().map(String::as_str) {
-        Some("fmu") => parse_fmu_options(&args[1..]).and_then(|o| build_fmus(&o).map(|_| ())),
+        Some("fmu") => parse_fmu_options(&args[1..]).and_then(|o| match &o.mechanism {
+            Some(file) => build_file_fmu(&o, file).map(|_| ()),
+            None => build_fmus(&o).map(|_| ()),
+        }),
         Some("run") => run_main_job(),
         Some("test") => run_tests(),
         Some("test-windows") => run_windows_tests(),
         Some("fmi-crate") => extras::fmi_crate_tests(),
         _ => Err(
-            "usage: cargo xtask fmu [--hoop-n N] [--platforms linux64,win64] | run | test \
-             | test-windows | fmi-crate"
+            "usage: cargo xtask fmu [--hoop-n N | --mechanism FILE [--out PATH]] \
+             [--platforms linux64,win64] | run | test | test-windows | fmi-crate"
                 .into(),
         ),
     };
@@ -71,6 +79,10 @@ fn main() -> ExitCode {
 struct FmuOptions {
     /// N of the double hoop (None = the default, 12).
     hoop_n: Option<u32>,
+    /// A mechanism file (SPEC §5) to package instead of the built-in FMUs.
+    mechanism: Option<PathBuf>,
+    /// Where to write the mechanism file's FMU (default `target/fmu/<name>.fmu`).
+    out: Option<PathBuf>,
     /// The binaries to build (`--platforms`).
     platforms: win64::Platforms,
 }
@@ -90,6 +102,14 @@ fn parse_fmu_options(args: &[String]) -> Res<FmuOptions> {
                 }
                 o.hoop_n = Some(n);
             }
+            "--mechanism" => {
+                let v = it.next().ok_or("--mechanism needs a file")?;
+                o.mechanism = Some(PathBuf::from(v));
+            }
+            "--out" => {
+                let v = it.next().ok_or("--out needs a path")?;
+                o.out = Some(PathBuf::from(v));
+            }
             "--platforms" => {
                 let v = it
                     .next()
@@ -98,6 +118,12 @@ fn parse_fmu_options(args: &[String]) -> Res<FmuOptions> {
             }
             other => return Err(format!("fmu: unknown option {other}")),
         }
+    }
+    if o.out.is_some() && o.mechanism.is_none() {
+        return Err("fmu: --out is an option of --mechanism FILE".into());
+    }
+    if o.mechanism.is_some() && o.hoop_n.is_some() {
+        return Err("fmu: --hoop-n and --mechanism exclude each other".into());
     }
     Ok(o)
 }
@@ -151,69 +177,191 @@ fn run(cmd: &mut Command, what: &str) -> Res<()> {
 }
 
 fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
-    let out_dir = root().join("target/fmu");
-    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let binary = match o.platforms.linux64() {
-        true => {
-            let so = build_binary()?;
-            let stripped = strip::strip_binary(&so)?;
-            let binary = std::fs::read(&stripped.binary)
-                .map_err(|e| format!("{}: {e}", stripped.binary.display()))?;
-            println!(
-                "xtask: the FMU binary without debug info: {} bytes (debug info in {})",
-                binary.len(),
-                stripped.debug.display()
-            );
-            Some(binary)
-        }
+    build_fmus_with(o, &fmu_binaries(o.platforms)?)
+}
+
+/// The one binary of each platform that every FMU carries.
+struct Binaries {
+    /// `binaries/linux64/<id>.so`, without debug info.
+    linux64: Option<Vec<u8>>,
+    /// `binaries/win64/<id>.dll`, stripped, its imports checked (module `win64`).
+    win64: Option<Vec<u8>>,
+}
+
+/// The binaries of `platforms`: each built once, without debug info (kept beside it in
+/// `target/`); win64 when its toolchain is present or asked for (module `win64`).
+fn fmu_binaries(platforms: win64::Platforms) -> Res<Binaries> {
+    let linux64 = match platforms.linux64() {
+        true => Some(fmu_binary()?),
         false => None,
     };
-    let dll = o.platforms.dll(&root(), &reproducible_rustflags())?;
+    let win64 = platforms.dll(&root(), &reproducible_rustflags())?;
+    Ok(Binaries { linux64, win64 })
+}
+
+/// The linux64 binary every FMU carries: built once, without debug info (kept beside it in
+/// `target/`).
+fn fmu_binary() -> Res<Vec<u8>> {
+    let so = build_binary()?;
+    let stripped = strip::strip_binary(&so)?;
+    let binary = read_binary(&stripped.binary)?;
+    println!(
+        "xtask: the FMU binary without debug info: {} bytes (debug info in {})",
+        binary.len(),
+        stripped.debug.display()
+    );
+    Ok(binary)
+}
+
+/// [`build_fmus`] with the binaries already built.
+fn build_fmus_with(o: &FmuOptions, binaries: &Binaries) -> Res<Vec<PathBuf>> {
+    let out_dir = root().join("target/fmu");
     let mut fmus = Vec::new();
     for served in units(o) {
         let model_file = served.model_file();
         let table = served.table();
-        let id = table.model_identifier();
-        let xml = table.render();
-        let committed = root().join("modelDescription").join(format!("{id}.xml"));
+        let id = table.model_identifier().to_string();
         let default_options = hoop_n(&table).is_none_or(|n| n == DEFAULT_HOOP_SIDES);
         if default_options {
+            let committed = root().join("modelDescription").join(format!("{id}.xml"));
             let on_disk = std::fs::read_to_string(&committed).unwrap_or_default();
-            if on_disk != xml {
+            if on_disk != table.render() {
                 return Err(format!(
                     "{} is stale: run UPDATE_EXPECT=1 cargo test --test it fmi2_golden",
                     committed.display()
                 ));
             }
         }
-        let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
-            ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
-            (
-                format!("resources/{}", screwfmu::fmi2::unit::MODEL_FILE),
-                model_file.into_bytes(),
-                0o644,
-            ),
-        ];
-        if let Some(so) = &binary {
-            entries.push((format!("binaries/linux64/{id}.so"), so.clone(), 0o755));
-        }
-        entries.extend(dll.as_deref().map(|d| win64::entry(id, d)));
-        // The page (with its 3D view) and the icon; the page lists the binaries' platforms.
-        let platforms = doc::platforms(entries.iter().map(|e| e.0.as_str()));
-        let (html, icon) = match &table {
-            Table::Mechanism(t) => (doc::index_html(t, &platforms)?, doc::icon_png(t)?),
-            Table::Bus(t) => (doc::bus_index_html(t, &platforms), doc::bus_icon_png()?),
-        };
-        entries.push(("documentation/index.html".into(), html.into_bytes(), 0o644));
-        entries.push(("model.png".into(), icon, 0o644));
-        entries.sort_by(|a, b| a.0.cmp(&b.0));
+        let resources = vec![(
+            screwfmu::fmi2::unit::MODEL_FILE.to_string(),
+            model_file.into_bytes(),
+        )];
         let path = out_dir.join(format!("{id}.fmu"));
-        write_zip(&path, &entries)?;
-        let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
-        println!("xtask: wrote {} ({size} bytes)", path.display());
+        package_fmu(&table, resources, binaries, &path)?;
         fmus.push(path);
     }
     Ok(fmus)
+}
+
+/// The example mechanism files, `examples/mechanisms/*.toml`, in name order.
+fn example_files() -> Res<Vec<PathBuf>> {
+    let dir = root().join("examples/mechanisms");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+/// Every FMU `cargo xtask test` and `cargo xtask run` use: the built-ins and one per example
+/// mechanism file, with one build of each platform's binary. Returns the FMUs with their
+/// mechanisms (none for the bus).
+fn build_all_fmus(platforms: win64::Platforms) -> Res<Vec<(PathBuf, Option<Mechanism>)>> {
+    let binaries = fmu_binaries(platforms)?;
+    let o = FmuOptions::default();
+    let mut all: Vec<(PathBuf, Option<Mechanism>)> = build_fmus_with(&o, &binaries)?
+        .into_iter()
+        .zip(
+            mechanisms(&o)
+                .into_iter()
+                .map(Some)
+                .chain(std::iter::once(None)),
+        )
+        .collect();
+    for file in example_files()? {
+        let (path, mech) = package_file_fmu(&file, None, &binaries)?;
+        all.push((path, Some(mech)));
+    }
+    Ok(all)
+}
+
+/// `cargo xtask fmu --mechanism FILE [--out PATH]`: the FMU of a mechanism file (SPEC §5), with
+/// the file verbatim in its `resources/`, where the binary reads it at `fmi2Instantiate`.
+fn build_file_fmu(o: &FmuOptions, file: &Path) -> Res<PathBuf> {
+    let binaries = fmu_binaries(o.platforms)?;
+    package_file_fmu(file, o.out.as_deref(), &binaries).map(|r| r.0)
+}
+
+/// The FMU of a mechanism file with the binaries already built; returns its path and mechanism.
+fn package_file_fmu(
+    file: &Path,
+    out: Option<&Path>,
+    binaries: &Binaries,
+) -> Res<(PathBuf, Mechanism)> {
+    use screwfmu::mechanisms::catalogue;
+    let (f, bytes) = read_mechanism_file(file)?;
+    f.build_for_motion().map_err(|e| e.to_string())?;
+    let mech = Mechanism::from_file(&f, catalogue::content_digest(&bytes));
+    let table = Served::Mechanism(Box::new(mech.clone())).table();
+    let id = table.model_identifier().to_string();
+    let path = out.map_or_else(
+        || root().join("target/fmu").join(format!("{id}.fmu")),
+        Path::to_path_buf,
+    );
+    let resources = vec![(screwfmu::fmi2::unit::MECHANISM_FILE.to_string(), bytes)];
+    package_fmu(&table, resources, binaries, &path)?;
+    Ok((path, mech))
+}
+
+/// A mechanism file read and checked (at most [`screwfmu::mechanisms::file::MAX_FILE_BYTES`]
+/// bytes are read), with its bytes.
+fn read_mechanism_file(path: &Path) -> Res<(screwfmu::mechanisms::file::MechanismFile, Vec<u8>)> {
+    use screwfmu::mechanisms::file;
+    use std::io::Read as _;
+    let f = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut bytes = Vec::new();
+    f.take(file::MAX_FILE_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    let parsed =
+        file::parse_bytes(&bytes, &path.display().to_string()).map_err(|e| e.to_string())?;
+    Ok((parsed, bytes))
+}
+
+fn read_binary(path: &Path) -> Res<Vec<u8>> {
+    std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Writes one FMU: its description, the binaries as `binaries/linux64/<id>.so` and
+/// `binaries/win64/<id>.dll`, the documentation page and `resources` (name under `resources/`,
+/// bytes).
+fn package_fmu(
+    table: &Table,
+    resources: Vec<(String, Vec<u8>)>,
+    binaries: &Binaries,
+    path: &Path,
+) -> Res<()> {
+    let id = table.model_identifier();
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![(
+        "modelDescription.xml".into(),
+        table.render().into_bytes(),
+        0o644,
+    )];
+    if let Some(so) = &binaries.linux64 {
+        entries.push((format!("binaries/linux64/{id}.so"), so.clone(), 0o755));
+    }
+    entries.extend(binaries.win64.as_deref().map(|d| win64::entry(id, d)));
+    // The page (with its 3D view) and the icon; the page lists the binaries' platforms.
+    let platforms = doc::platforms(entries.iter().map(|e| e.0.as_str()));
+    let (html, icon) = match table {
+        Table::Mechanism(t) => (doc::index_html(t, &platforms)?, doc::icon_png(t)?),
+        Table::Bus(t) => (doc::bus_index_html(t, &platforms), doc::bus_icon_png()?),
+    };
+    entries.push(("documentation/index.html".into(), html.into_bytes(), 0o644));
+    entries.push(("model.png".into(), icon, 0o644));
+    for (name, bytes) in resources {
+        entries.push((format!("resources/{name}"), bytes, 0o644));
+    }
+    entries.sort_by(|a, b| a.0.cmp(&b.0));
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    write_zip(path, &entries)?;
+    let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
+    println!("xtask: wrote {} ({size} bytes)", path.display());
+    Ok(())
 }
 
 /// Release-builds the one binary every FMU carries (it serves the model its FMU's
@@ -316,25 +464,27 @@ fn venv_python() -> Res<PathBuf> {
 }
 
 fn run_main_job() -> Res<()> {
-    let fmus = build_fmus(&FmuOptions::default())?;
+    let all = build_all_fmus(win64::Platforms::Available)?;
     cli_deployments()?;
-    write_view_pages(&fmus)?;
+    let paths: Vec<PathBuf> = all.iter().map(|f| f.0.clone()).collect();
+    write_view_pages(&paths)?;
     let py = venv_python()?;
     let out = root().join("out/fmu");
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    for mech in mechanisms(&FmuOptions::default()) {
+    for mech in all.iter().filter_map(|f| f.1.as_ref()) {
         write_inputs(
-            &mech,
+            mech,
             &out.join(format!("{}_inputs.csv", mech.model_identifier)),
         )?;
     }
+    let fmus: Vec<&PathBuf> = all.iter().map(|f| &f.0).collect();
     write_bus_inputs(&out.join(format!(
         "{}_inputs.csv",
         screwfmu::variables::bus::MODEL_IDENTIFIER
     )))?;
     let mut cmd = Command::new(&py);
     cmd.arg("packaging/run_fmus.py").arg("--out").arg(&out);
-    for f in &fmus {
+    for f in fmus {
         cmd.arg(f);
     }
     run(&mut cmd, "fmpy run of the default experiments")?;
@@ -484,10 +634,7 @@ fn cli_deployments() -> Res<()> {
 /// tests/windows` under Wine (docs/windows.md).
 fn run_windows_tests() -> Res<()> {
     let windows = wine::toolchain_for_tests(&root());
-    build_fmus(&FmuOptions {
-        platforms: wine::platforms(&windows),
-        ..FmuOptions::default()
-    })?;
+    build_all_fmus(wine::platforms(&windows))?;
     wine::run_leg(&root(), &venv_python()?, windows)
 }
 
@@ -563,10 +710,7 @@ fn run_tests() -> Res<()> {
         "cargo clippy",
     )?;
     let windows = wine::toolchain_for_tests(&root());
-    build_fmus(&FmuOptions {
-        platforms: wine::platforms(&windows),
-        ..FmuOptions::default()
-    })?;
+    build_all_fmus(wine::platforms(&windows))?;
     run(
         cargo().args([
             "test",
