@@ -732,3 +732,55 @@ fn run_tests() -> Res<()> {
     println!("xtask: all tests passed");
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One FMU with both binaries: the same bytes each time it is packaged (the zip is the same
+    /// function of its entries), one description for both platforms, the binaries under their
+    /// platforms' folders, and the same description as the FMU with the Linux binary alone.
+    #[test]
+    fn an_fmu_with_both_binaries_is_packaged_to_the_same_bytes_with_one_description() {
+        let dir = std::env::temp_dir().join(format!("screwfmu-package-{}", std::process::id()));
+        let both = Binaries {
+            linux64: Some(b"\x7fELF linux64 stand-in".to_vec()),
+            win64: Some(b"MZ win64 stand-in".to_vec()),
+        };
+        let linux_only = Binaries {
+            linux64: both.linux64.clone(),
+            win64: None,
+        };
+        let table = Served::Bus.table();
+        let id = table.model_identifier().to_string();
+        let model = vec![("model.toml".to_string(), b"model = \"bus\"\n".to_vec())];
+        let paths = ["a.fmu", "b.fmu", "linux.fmu"].map(|n| dir.join(n));
+        package_fmu(&table, model.clone(), &both, &paths[0]).unwrap();
+        package_fmu(&table, model.clone(), &both, &paths[1]).unwrap();
+        package_fmu(&table, model, &linux_only, &paths[2]).unwrap();
+        let bytes = paths.each_ref().map(|p| std::fs::read(p).unwrap());
+        assert_eq!(bytes[0], bytes[1]);
+        let entry = |k: usize, name: &str| -> Vec<u8> {
+            use std::io::Read as _;
+            let mut z = zip::ZipArchive::new(std::io::Cursor::new(&bytes[k])).unwrap();
+            let mut out = Vec::new();
+            z.by_name(name).unwrap().read_to_end(&mut out).unwrap();
+            out
+        };
+        let dll = format!("binaries/win64/{id}.dll");
+        let so = format!("binaries/linux64/{id}.so");
+        assert_eq!(&entry(0, &dll), both.win64.as_ref().unwrap());
+        assert_eq!(&entry(0, &so), both.linux64.as_ref().unwrap());
+        assert_eq!(
+            entry(0, "modelDescription.xml"),
+            table.render().into_bytes()
+        );
+        assert_eq!(
+            entry(0, "modelDescription.xml"),
+            entry(2, "modelDescription.xml")
+        );
+        let page = String::from_utf8(entry(0, "documentation/index.html")).unwrap();
+        assert!(page.contains("win64") && page.contains("linux64"));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

@@ -137,6 +137,12 @@ impl Toolchain {
             .env("RUSTC_BOOTSTRAP", "1")
             .env_remove("RUSTC_WRAPPER")
             .env(format!("CARGO_TARGET_{env_target}_LINKER"), &self.gcc)
+            // Whole-program LTO in one codegen unit: the DLL with the std it builds itself is
+            // 2.81 MB stripped without, 2.31 MB with (1.19 → 1.03 MB deflated), which keeps every
+            // FMU with both binaries within 2 MB zipped. Floating-point results are unchanged
+            // (LLVM does not reassociate without fast-math; tests/windows compares with Linux).
+            .env("CARGO_PROFILE_RELEASE_LTO", "fat")
+            .env("CARGO_PROFILE_RELEASE_CODEGEN_UNITS", "1")
             .env("CARGO_ENCODED_RUSTFLAGS", flags.join("\u{1f}"))
             .status()
             .map_err(|e| format!("{}: cannot start: {e}", self.cargo.display()))?;

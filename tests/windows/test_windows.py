@@ -15,6 +15,7 @@ import os
 import subprocess
 import sys
 import time
+import tomllib
 import zipfile
 from pathlib import Path
 
@@ -28,7 +29,17 @@ WORKER = Path(__file__).resolve().parent / "worker.py"
 GOLDEN = ROOT / "tests" / "golden"
 MECHANISMS = ["TripleSLE", "DoubleHoopTruss"]
 ALL = MECHANISMS + ["SpacecraftBus"]
-TASKS = ["platform", "validate", "golden", "bus", "torque", "state", "bad", "threads", "couple"]
+TASKS = ["platform", "validate", "golden", "bus", "torque", "state", "bad", "threads", "couple", "files"]
+EXAMPLES = sorted((ROOT / "examples" / "mechanisms").glob("*.toml"))
+
+
+def name_of(example):
+    with open(example, "rb") as f:
+        return tomllib.load(f)["name"]
+
+
+# The FMUs of the example mechanism files (cargo xtask test packages every one).
+FILES = [name_of(e) for e in EXAMPLES]
 
 # The golden runs' tolerance (tests/python/test_fmu.py, tests/golden/README.md): SPEC's check
 # values support 1e-9, and another libm may change the last bits of sin/cos.
@@ -43,6 +54,11 @@ CROSS_TOL = 1e-12
 # difference: through the latch the results agree to the integrator's tolerance times that growth
 # (measured 1.2e-9, the coupled run's base torque 0.3 s before the latch).
 SINGULAR_TOL = 1e-8
+# The coupled run feeds the bus's motion back into the torque-driven hoop at every 10 ms step for
+# 12 000 steps: a last-bit difference (1e-15 at t = 2.6 s) grows about e-fold every 5 s, to
+# 2.2e-11 in the base reactions at theta = 0.8 phi (49 s); bounded by the integrator's error
+# control, 1e-10, which any difference in its step choice would reach.
+COUPLED_TOL = 1e-10
 # The latch's energy and impulse are extrapolated within 1e-3 of the travel in sigma from phi and
 # are good to about 1e-6 (docs/torque-driven.md); the two platforms' agree to 1.8e-8 (0.49 J).
 LATCH_TOL = 1e-6
@@ -74,8 +90,8 @@ def run(cmd, what, env=None):
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     """(Linux, Windows, Linux restoring Windows' states) output folders of worker.py."""
-    for ident in ALL:
-        assert (FMU_DIR / f"{ident}.fmu").exists(), "run `cargo xtask fmu` first"
+    for ident in ALL + FILES:
+        assert (FMU_DIR / f"{ident}.fmu").exists(), "run `cargo xtask test-windows` first (it packages every FMU)"
     base = tmp_path_factory.mktemp("windows-leg")
     lin, win, back = base / "linux", base / "windows", base / "linux-peer"
     run([sys.executable, str(WORKER), "--fmus", str(FMU_DIR), "--out", str(lin), *TASKS], "worker on linux64")
@@ -133,10 +149,11 @@ FMU_MAX_BYTES = 2 * 1024 * 1024
 
 
 def test_one_dll_in_every_fmu_64_bit_without_time_stamp_and_each_fmu_at_most_2_mb():
-    """The same DLL in every FMU (it reads resources/model.toml), an x86-64 PE whose COFF header
+    """The same DLL in every FMU, the mechanism files' included (it reads resources/model.toml or
+    resources/mechanism.toml), an x86-64 PE whose COFF header
     has no link time stamp (so the same sources give the same bytes)."""
     dlls = set()
-    for ident in ALL:
+    for ident in ALL + FILES:
         fmu = FMU_DIR / f"{ident}.fmu"
         with zipfile.ZipFile(fmu) as z:
             dll = z.read(f"binaries/win64/{ident}.dll")
@@ -203,7 +220,7 @@ def test_torque_driven_mode_on_windows_equals_linux_and_the_hoop_latches(runs):
     assert math.isclose(w[-1, cols.index("angle")], math.radians(120.0), rel_tol=1e-12)
 
 
-@pytest.mark.parametrize("ident", ALL)
+@pytest.mark.parametrize("ident", ALL + ["TripleSLE_file"])
 def test_fmu_states_on_windows_and_across_platforms(runs, ident):
     """On Windows, a state set back and a serialized state restored continue bit-identically; a
     state serialized on Linux is restored on Windows and the reverse: serialized again, it is the
@@ -273,7 +290,7 @@ def test_hoop_on_the_bus_coupled_on_windows_equals_linux(runs):
     w, li = load(win, "couple"), load(lin, "couple")
     approach = np.flatnonzero(w[:, cols.index("hoop.angle")] >= 0.8 * math.radians(120.0))[0]
     print(f"the hoop passes 0.8 phi at t = {w[approach, cols.index('time')]:.2f} s")
-    cross_check("hoop on the bus (coupled), up to theta = 0.8 phi", w[:approach], li[:approach], cols)
+    cross_check("hoop on the bus (coupled), up to theta = 0.8 phi", w[:approach], li[:approach], cols, COUPLED_TOL)
     cross_check("hoop on the bus (coupled, 120 s)", w, li, cols, SINGULAR_TOL)
     angle = w[:, cols.index("hoop.angle")]
     assert math.isclose(angle[-1], math.radians(120.0), rel_tol=1e-9)  # deployed and latched
@@ -281,3 +298,47 @@ def test_hoop_on_the_bus_coupled_on_windows_equals_linux(runs):
     h_lin = np.linalg.norm(li[:, [cols.index(f"H_total[{i}]") for i in (1, 2, 3)]], axis=1)
     print(f"|H_total| on win64: max {h.max():.3e} N m s, on linux64 {h_lin.max():.3e}")
     assert abs(h.max() - h_lin.max()) <= 1e-9 * (1 + h_lin.max())
+
+
+@pytest.mark.parametrize("ident", FILES)
+def test_mechanism_file_fmus_on_windows_validate_declare_both_platforms_and_run_as_on_linux(runs, ident):
+    """The FMUs of examples/mechanisms/*.toml: the win64 binary reads the file from the FMU's
+    resources/, passes validate_fmu (descriptions of at most VALIDATE_MAX_VARIABLES, worker.py)
+    and runs the file's default experiment as the linux64 binary does."""
+    lin, win, _ = runs
+    w = meta(win, "files")[ident]
+    assert {"win64", "linux64"} <= set(w["supported"]), w["supported"]
+    assert w["validate"] in ([], None), w["validate"]
+    assert meta(lin, "files")[ident]["validate"] in ([], None)
+    with zipfile.ZipFile(FMU_DIR / f"{ident}.fmu") as z:
+        names = z.namelist()
+    assert {f"binaries/win64/{ident}.dll", f"binaries/linux64/{ident}.so", "resources/mechanism.toml"} <= set(names)
+    cols = w["outputs"]
+    ww, li = load(win, f"file_{ident}"), load(lin, f"file_{ident}")
+    assert np.all(np.isfinite(ww))
+    assert np.ptp(ww[:, cols.index("angle")]) > 0.1  # it followed the file's scenario
+    cross_check(f"{ident} (mechanism file) default experiment", ww, li, cols)
+
+
+def test_mechanism_file_fmus_are_validated_on_windows(runs):
+    _, win, _ = runs
+    files = meta(win, "files")
+    validated = [i for i in FILES if files[i]["validate"] == []]
+    print(f"validate_fmu on Windows: {validated}")
+    assert len(validated) >= len(FILES) - 1, validated
+
+
+def test_the_sle3_file_fmu_on_windows_matches_the_built_ins_golden_run(runs):
+    """examples/mechanisms/sle3.toml describes the built-in triple-SLE: under the golden run's
+    inputs its FMU's drive outputs (angle to potential energy) match the built-in's golden CSV."""
+    lin, win, _ = runs
+    g = meta(win, "files")["golden"]
+    cols = g["outputs"]
+    w = load(win, "file_golden")
+    header, rows = read_golden("TripleSLE")
+    want = rows[:, [header.index(c) for c in cols]]
+    assert w.shape == want.shape
+    err = rel(w, want)
+    print(f"{g['fmu']} on win64 against TripleSLE's golden run: largest difference {err.max():.2e}")
+    assert err.max() <= GOLDEN_TOL
+    cross_check(f"{g['fmu']} under the golden inputs", w, load(lin, "file_golden"), cols)

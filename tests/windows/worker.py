@@ -177,7 +177,10 @@ STATE_CASES = {
     "TripleSLE": ({}, {}, 50, 50),
     "DoubleHoopTruss": ({"driveMode": 1}, HOOP_SPRING, 400, 400),
     BUS: ({}, {"omega_start[1]": 0.01, "omega_start[3]": -0.02}, 50, 50),
+    "TripleSLE_file": ({}, {}, 50, 50),
 }
+# The cases driven by SPEC §1's scenario.
+SLE_STATE = ("TripleSLE", "TripleSLE_file")
 
 
 def sle3_scenario(t):
@@ -187,7 +190,7 @@ def sle3_scenario(t):
 def state_steps(c, ident, fmu, k0, n, h=0.1):
     """n steps from t = k0 h; every Real output after each (the triple-SLE driven by SPEC §1's
     scenario at 10 ms steps, the bus under a constant torque)."""
-    if ident == "TripleSLE":
+    if ident in SLE_STATE:
         h = 0.01
         inputs = c.vr(ident, ["angle_in", "speed_in", "accel_in"])
     if ident == BUS:
@@ -196,7 +199,7 @@ def state_steps(c, ident, fmu, k0, n, h=0.1):
     rows = []
     for k in range(k0, k0 + n):
         t = k * h
-        if ident == "TripleSLE":
+        if ident in SLE_STATE:
             fmu.setReal(inputs, sle3_scenario(t))
         fmu.doStep(t, (k + 1) * h - t)
         rows.append(fmu.getReal(outs))
@@ -352,6 +355,83 @@ def task_threads(c):
     c.dump("threads", {"identical": all(np.array_equal(a, b) for a, b in zip(results, sequential))})
 
 
+def example_files():
+    """The example mechanism files' FMUs (cargo xtask test packages every one): [(file, name)]."""
+    import tomllib
+
+    out = []
+    for f in sorted((ROOT / "examples" / "mechanisms").glob("*.toml")):
+        with open(f, "rb") as fh:
+            out.append((f, tomllib.load(fh)))
+    return out
+
+
+def cycloid(q0, q1, big_t, t):
+    """SPEC §5's rest-to-rest scenario of a mechanism file (tests/python/test_mechanism_fmus.py)."""
+    tau = np.clip(t / big_t, 0.0, 1.0)
+    d = q1 - q0
+    q = q0 + d * (tau - np.sin(2 * np.pi * tau) / (2 * np.pi))
+    moving = (t >= 0) & (t <= big_t)
+    qd = np.where(moving, d / big_t * (1 - np.cos(2 * np.pi * tau)), 0.0)
+    qdd = np.where(moving, d / big_t**2 * 2 * np.pi * np.sin(2 * np.pi * tau), 0.0)
+    return q, qd, qdd
+
+
+# The drive-level outputs of a mechanism file's FMU compared with the built-in's golden run (its
+# body outputs are in the file's frames, tests/it/fmi2_file.rs compares those).
+FILE_GOLDEN_OUTPUTS = ["angle", "speed", "accel", "torque", "kineticEnergy", "potentialEnergy"]
+
+
+# validate_fmu's time grows faster than the number of variables (50 s on Linux for the 4 171
+# outputs of hoop12.toml's FMU): larger descriptions are validated by tests/python alone (the same
+# modelDescription.xml is in the FMU for both platforms).
+VALIDATE_MAX_VARIABLES = 1000
+
+
+def task_files(c):
+    """The FMUs of the example mechanism files (resources/mechanism.toml read by the binary):
+    validate_fmu, the platforms they declare, each one's default experiment under its file's
+    scenario (every Real output), and sle3.toml's FMU under the golden run's inputs of the
+    built-in triple-SLE."""
+    report = {}
+    for path, doc in example_files():
+        ident = doc["name"]
+        md = c.model(ident)
+        de = md.defaultExperiment
+        t = np.arange(0.0, float(de.stopTime) + 0.5 * float(de.stepSize), float(de.stepSize))
+        drive, sc = doc["drive"], doc.get("scenario", {})
+        q, qd, qdd = cycloid(drive["angle"], sc.get("to", drive["max"]), sc.get("duration", 10.0), t)
+        sig = np.array(list(zip(t, q, qd, qdd)), dtype=[(n, np.float64) for n in GOLDEN_INPUTS])
+        outputs = real_outputs(md)
+        res = simulate_fmu(c.fmu(ident), fmi_type="CoSimulation", input=sig, output=outputs)
+        c.save(f"file_{ident}", np.column_stack([res["time"]] + [res[n] for n in outputs]))
+        report[ident] = {
+            "file": path.name,
+            "validate": validate_fmu(c.fmu(ident)) if len(md.modelVariables) <= VALIDATE_MAX_VARIABLES else None,
+            "supported": sorted(supported_platforms(c.fmu(ident))),
+            "outputs": ["time"] + outputs,
+        }
+        if path.name == "sle3.toml":
+            header, rows = read_golden("TripleSLE")
+            sig = np.zeros(len(rows), dtype=[(n, np.float64) for n in GOLDEN_INPUTS])
+            for n in GOLDEN_INPUTS:
+                sig[n] = rows[:, header.index(n)]
+            h = rows[1, 0] - rows[0, 0]
+            res = simulate_fmu(
+                c.fmu(ident),
+                fmi_type="CoSimulation",
+                input=sig,
+                start_time=rows[0, 0],
+                stop_time=rows[-1, 0],
+                step_size=h,
+                output_interval=h,
+                output=FILE_GOLDEN_OUTPUTS,
+            )
+            c.save("file_golden", np.column_stack([res["time"]] + [res[n] for n in FILE_GOLDEN_OUTPUTS]))
+            report["golden"] = {"fmu": ident, "outputs": ["time"] + FILE_GOLDEN_OUTPUTS}
+    c.dump("files", report)
+
+
 COUPLING_STOP = 120.0
 
 
@@ -368,7 +448,7 @@ def task_couple(c):
     c.dump("couple", names + [f"P_total[{i}]" for i in (1, 2, 3)] + [f"H_total[{i}]" for i in (1, 2, 3)])
 
 
-TASKS = {f.__name__[5:]: f for f in (task_platform, task_validate, task_golden, task_bus, task_torque, task_state, task_bad, task_threads, task_couple)}
+TASKS = {f.__name__[5:]: f for f in (task_platform, task_validate, task_golden, task_bus, task_torque, task_state, task_bad, task_threads, task_couple, task_files)}
 
 
 def main():
