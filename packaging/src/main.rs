@@ -694,6 +694,7 @@ fn memcheck() -> Res<()> {
 }
 
 fn run_tests() -> Res<()> {
+    let t0 = std::time::Instant::now();
     run(
         cargo().args(["fmt", "--all", "--check"]),
         "cargo fmt --check",
@@ -730,7 +731,10 @@ fn run_tests() -> Res<()> {
     )?;
     extras::fmi_crate_tests()?;
     wine::run_leg(&root(), &py, windows)?;
-    println!("xtask: all tests passed");
+    println!(
+        "xtask: all tests passed ({:.0} s)",
+        t0.elapsed().as_secs_f64()
+    );
     Ok(())
 }
 

@@ -119,6 +119,7 @@ impl Toolchain {
         // No link time stamp in the PE header: the same sources give the same DLL.
         flags.push("-Clink-arg=-Wl,--no-insert-timestamp");
         let env_target = TARGET.to_uppercase().replace('-', "_");
+        let t0 = std::time::Instant::now();
         let status = Command::new(&self.cargo)
             .args([
                 "build",
@@ -170,7 +171,12 @@ impl Toolchain {
                 String::from_utf8_lossy(&out.stderr).trim()
             ));
         }
-        self.check_imports(&stripped)?;
+        let imports = self.check_imports(&stripped)?;
+        println!(
+            "xtask: the win64 FMU binary: built and stripped in {:.0} s, imports only {}",
+            t0.elapsed().as_secs_f64(),
+            imports.join(", ")
+        );
         std::fs::read(&stripped).map_err(|e| format!("{}: {e}", stripped.display()))
     }
 

@@ -303,7 +303,16 @@ pub fn platforms(leg: &Res<Toolchain>) -> crate::win64::Platforms {
 /// Runs the Windows leg, or says in one line why it is skipped.
 pub fn run_leg(root: &Path, venv_py: &Path, toolchain: Res<Toolchain>) -> Res<()> {
     match toolchain {
-        Ok(tc) => Leg::prepare(root, venv_py, &tc)?.test(root, venv_py),
+        Ok(tc) => {
+            let t0 = std::time::Instant::now();
+            Leg::prepare(root, venv_py, &tc)?.test(root, venv_py)?;
+            println!(
+                "xtask: the Windows tests passed ({:.0} s: Wine prefix, Windows CPython, pytest \
+                 tests/windows)",
+                t0.elapsed().as_secs_f64()
+            );
+            Ok(())
+        }
         Err(e) => {
             println!("xtask: skipped the Windows tests (tests/windows): {e}");
             Ok(())
