@@ -311,7 +311,8 @@ impl Mechanism {
             model_identifier: a.name.clone(),
             description: format!(
                 "{} from a mechanism file ({} bodies, {} revolute joints, drive {drive}; file \
-                 digest {digest}), motion-driven inverse dynamics by screw theory",
+                 digest {digest}), motion-driven (inverse dynamics) or torque-driven (forward dynamics) by \
+                 screw theory",
                 a.name,
                 a.bodies.len(),
                 a.joints.len(),
