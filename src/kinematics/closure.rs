@@ -624,6 +624,45 @@ fn rates_error(model: &Model, data: &Data, q: f64, e: KinematicsError) -> Closur
     }
 }
 
+/// The relative tolerance on the anchors' rates under which a model's joint rates count as
+/// constant ([`constant_rates`]): the rounding of the rate solves, which grows with their
+/// condition towards a singular end (the triple-SLE's file: 4.9e-13 over 46 anchors up to its
+/// flat position), with margin. A varying rate differs by orders of magnitude more.
+pub const CONSTANT_RATE_TOLERANCE: f64 = 1e-10;
+
+/// The tolerance on the anchors' second derivatives `w = d²θ/dq²` (rad/rad²) under which they
+/// count as zero ([`constant_rates`]): their solve's rounding (the triple-SLE's file: 7.6e-11
+/// near its flat position), with margin; a linkage whose rates vary has `w` of order one.
+pub const CONSTANT_RATE_ACCEL_TOLERANCE: f64 = 1e-8;
+
+/// The joint-rate ratios `u_j = dθ_j/dq` of a model placed by loop closure when they are the
+/// same at every anchor of its continuation (within [`CONSTANT_RATE_TOLERANCE`]) and every
+/// second derivative `w_j` vanishes there (within [`CONSTANT_RATE_ACCEL_TOLERANCE`]), i.e. the joint angles are linear in the drive angle
+/// over the continuation's reach (the triple-SLE, a planar lazy-tongs mast); those of the first
+/// anchor. `None` for a closed-form model, fewer than two anchors, or rates that vary.
+/// [`super::ConstantRates`] then evaluates the model without solving the loop equations for
+/// the rates (and checks their residual there at every evaluation).
+pub fn constant_rates(model: &Model) -> Option<Vec<f64>> {
+    let lc = model.loop_closure()?;
+    let (nj, anchors) = (model.njoints(), &lc.anchors);
+    if anchors.q.len() < 2 {
+        return None;
+    }
+    let first = anchors.get(0, nj).rate;
+    let tol = CONSTANT_RATE_TOLERANCE;
+    let constant = (0..anchors.q.len()).all(|k| {
+        let a = anchors.get(k, nj);
+        a.rate
+            .iter()
+            .zip(first)
+            .all(|(u, u0)| (u - u0).abs() <= tol * (1.0 + u0.abs()))
+            && a.accel
+                .iter()
+                .all(|w| w.abs() <= CONSTANT_RATE_ACCEL_TOLERANCE)
+    });
+    constant.then(|| first.to_vec())
+}
+
 /// Places the mechanism at `q` (`[min, max]`) from the anchor nearest to it; returns that
 /// anchor's index. Sets the placement, joint twists and inertias of `data`.
 pub(crate) fn place(

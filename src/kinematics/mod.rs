@@ -166,6 +166,45 @@ pub trait Evaluator: Send + Sync + std::fmt::Debug {
     }
 }
 
+/// The evaluator of a mechanism whose joint rates are constant multiples of the drive rate on
+/// its whole range (`q̇_j = u_j q̇`, `w_j = 0`: its joint angles are linear in `q`, as the
+/// triple-SLE's, paper 1 §2), found from the data rather than declared: a model placed by loop
+/// closure gets it when every anchor of its continuation has the same rates and zero second
+/// derivatives ([`closure::constant_rates`]). [`update_with_constant_rates`] with those ratios:
+/// the placement as before, no loop equations solved for the rates; wherever their residual in
+/// the loop equations exceeds [`ConstantRates::RESIDUAL`], the general [`update`] instead.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConstantRates {
+    ratios: Vec<f64>,
+}
+
+impl ConstantRates {
+    /// The largest residual of the ratios in the loop equations (rad/s and m/s per unit drive
+    /// rate, lengths scaled) accepted: rounding of rates of order one, with margin.
+    pub const RESIDUAL: f64 = 1e-10;
+
+    /// The evaluator for joint-rate ratios `ratios` (arena order, the drive's 1).
+    pub fn new(ratios: Vec<f64>) -> Self {
+        Self { ratios }
+    }
+
+    /// The ratios.
+    pub fn ratios(&self) -> &[f64] {
+        &self.ratios
+    }
+}
+
+impl Evaluator for ConstantRates {
+    fn update(&self, model: &Model, data: &mut Data, q: f64) -> Result<(), KinematicsError> {
+        update_with_constant_rates(model, data, q, &self.ratios)?;
+        let closes = data.closure_residual <= Self::RESIDUAL;
+        if !closes {
+            return update(model, data, q);
+        }
+        Ok(())
+    }
+}
+
 /// The general path: [`update`] on the whole constraint system.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct GeneralPath;
@@ -388,8 +427,9 @@ fn tree_kappa(
 /// joint angles are linear in `q`, as in the triple-SLE, paper 1 §2): the loop equations are not
 /// solved, the Jacobians and velocity-product terms follow down the tree from the given ratios,
 /// and `closure_residual` is their residual in the loop equations (how well the ratios close the
-/// loops at `q`). Falls back to [`update`] for a model placed by loop closure or ratios of the
-/// wrong length. Unlike [`update`], a singular configuration inside the drive range is not
+/// loops at `q`). The placement is the model's: closed form, or loop closure (whose failures
+/// are errors as in [`update`]). Falls back to [`update`] for ratios of the wrong length.
+/// Unlike [`update`], a singular configuration inside the reach of the placement is not
 /// detected: only for mechanisms regular on their whole drive range.
 pub fn update_with_constant_rates(
     model: &Model,
@@ -397,21 +437,25 @@ pub fn update_with_constant_rates(
     q: f64,
     ratios: &[f64],
 ) -> Result<(), KinematicsError> {
-    let Placer::ClosedForm(geometry) = model.placer() else {
-        return update(model, data, q);
-    };
     if ratios.len() != model.njoints() {
         return update(model, data, q);
     }
-    let range = &model.drive_range;
-    if !range.contains(q) {
-        return Err(KinematicsError::OutOfRange {
-            symbol: range.symbol,
-            value: q,
-            range: range.describe(),
-        });
+    match model.placer() {
+        Placer::ClosedForm(geometry) => {
+            let range = &model.drive_range;
+            if !range.contains(q) {
+                return Err(KinematicsError::OutOfRange {
+                    symbol: range.symbol,
+                    value: q,
+                    range: range.describe(),
+                });
+            }
+            place_closed_form(model, geometry.as_ref(), data, q);
+        }
+        Placer::Closure(lc) => {
+            closure::place(model, lc, data, q)?;
+        }
     }
-    place_closed_form(model, geometry.as_ref(), data, q);
     let Data {
         screws,
         rate_ratios,

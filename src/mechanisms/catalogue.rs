@@ -344,6 +344,9 @@ impl Mechanism {
                 },
             },
         };
+        // A mechanism whose joint angles are linear in the drive (the triple-SLE written as a
+        // file) is evaluated without solving its loop equations for the rates, as the built-in.
+        let rates = kinematics::closure::constant_rates(&model);
         let model = Arc::new(model);
         let mut m = Self::new(
             decl,
@@ -365,10 +368,11 @@ impl Mechanism {
                         reason: "must be finite".into(),
                     });
                 }
-                Ok(Built {
-                    model,
-                    evaluator: Box::new(kinematics::GeneralPath),
-                })
+                let evaluator: Box<dyn kinematics::Evaluator> = match &rates {
+                    Some(r) => Box::new(kinematics::ConstantRates::new(r.clone())),
+                    None => Box::new(kinematics::GeneralPath),
+                };
+                Ok(Built { model, evaluator })
             },
         );
         m.source = Source::File { digest };

@@ -704,3 +704,83 @@ proptest! {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Constant joint-rate ratios, found from the data
+
+/// The triple-SLE's joint angles are linear in β (paper 1 §2): read from its file, the
+/// continuation's anchors say so and give the ratios (hub joints ±1, hinges ±2, as the
+/// built-in's closed form), and so are the Hoberman ring's (its angulated elements turn at ±q̇
+/// relative to each other); Bennett's are not linear (its closed-form relation).
+#[test]
+fn constant_rate_ratios_are_found_from_the_anchors() {
+    let (_, sle) = example("sle3.toml");
+    let r = closure::constant_rates(&sle).expect("the triple-SLE's rates are constant");
+    assert_eq!(r.len(), 15);
+    for (j, u) in r.iter().enumerate() {
+        let nearest = u.round();
+        assert!(
+            (u - nearest).abs() < 1e-12 && [1.0, 2.0].contains(&nearest.abs()),
+            "joint {} ratio {u}",
+            sle.joints[j].name
+        );
+    }
+    assert_eq!(r[sle.drive.index()], 1.0);
+    assert_eq!(closure::constant_rates(&bennett().1), None);
+    let (_, ring) = example("hoberman_ring6.toml");
+    let r = closure::constant_rates(&ring).expect("the Hoberman ring's rates are constant");
+    assert!(r.iter().all(|u| (u.abs() - 1.0).abs() < 1e-12), "{r:?}");
+    let closed = sle3::build(&sle3::TripleSleParams::default()).unwrap();
+    assert_eq!(
+        closure::constant_rates(&closed),
+        None,
+        "closed-form models: not asked"
+    );
+}
+
+/// With constant ratios, `ConstantRates` evaluates the triple-SLE's file without solving the
+/// loop equations for the rates: the same placement bit for bit (the same loop closure), and
+/// rates, Jacobians, velocity-product terms and torque as the general screw solve to rounding
+/// (1e-10 on quantities of order one: the general solve's own rounding grows with its condition
+/// towards the flat position, 1.7e-12 measured at β = 1.5); beyond the singular flat position it refuses as the
+/// general path does.
+#[test]
+fn the_constant_rates_evaluator_agrees_with_the_general_solve() {
+    use screwfmu::kinematics::{ConstantRates, Evaluator, GeneralPath};
+    let (_, m) = example("sle3.toml");
+    let fast = ConstantRates::new(closure::constant_rates(&m).unwrap());
+    let (mut a, mut b) = (Data::new(&m), Data::new(&m));
+    for q in [0.02, 0.1, 0.4, 0.9, 1.2, 1.5] {
+        fast.update(&m, &mut a, q).unwrap();
+        GeneralPath.update(&m, &mut b, q).unwrap();
+        assert_eq!(a.placement, b.placement, "placement at {q}");
+        for j in 0..m.njoints() {
+            assert!(
+                (a.rate_ratios[j] - b.rate_ratios[j]).abs() < 1e-10,
+                "rate {j} at {q}"
+            );
+        }
+        for k in 0..m.nbodies() {
+            let dj = (a.jacobians[k].as_vector() - b.jacobians[k].as_vector()).amax();
+            let dk = (a.kappa[k].as_vector() - b.kappa[k].as_vector()).amax();
+            assert!(dj < 1e-10 && dk < 1e-10, "body {k} at {q}: {dj:e} {dk:e}");
+        }
+        assert!(a.closure_residual <= ConstantRates::RESIDUAL);
+        let (qd, qdd) = (0.7, -0.3);
+        let (ta, tb) = (
+            dynamics::inverse_dynamics(&m, &a, qd, qdd),
+            dynamics::inverse_dynamics(&m, &b, qd, qdd),
+        );
+        assert!(
+            (ta - tb).abs() <= 1e-10 * tb.abs().max(1.0),
+            "torque at {q}: {ta} {tb}"
+        );
+    }
+    for q in [1.58, 1.6] {
+        assert!(
+            fast.update(&m, &mut a, q).is_err(),
+            "past the flat position at {q}"
+        );
+        assert!(GeneralPath.update(&m, &mut b, q).is_err());
+    }
+}
