@@ -778,7 +778,8 @@ fn assert_round_trip(f: &MechanismFile) {
         back.scenario().duration.to_bits(),
         f.scenario().duration.to_bits()
     );
-    assert_eq!(back.extra(), f.extra());
+    // NOTE: compared as text: a `nan` the file keeps in an extra table is not equal to itself.
+    assert_eq!(format!("{:?}", back.extra()), format!("{:?}", f.extra()));
 }
 
 #[test]
