@@ -1,11 +1,13 @@
 //! The xtask (`cargo xtask …`, alias in `.cargo/config.toml`):
 //!
-//! - `cargo xtask fmu [--hoop-n N]`: release-builds the one FMU binary (it serves every model,
-//!   choosing by the `resources/model.toml` of the FMU it sits in) and zips it deterministically
-//!   into each FMU with its `modelDescription.xml` (rendered from the rlib: the same string as the
-//!   committed file), `resources/model.toml`, `documentation/index.html` (with the 3D view) and
-//!   `model.png`, into `target/fmu/<modelIdentifier>.fmu`; the binary without its debug info,
-//!   which stays in `target/fmu/debug/` (module `strip`).
+//! - `cargo xtask fmu [--hoop-n N | --mechanism FILE [--out PATH]] [--platforms linux64,win64]`:
+//!   release-builds the one FMU binary of each platform (it serves every model, choosing by the
+//!   `resources/model.toml` or `resources/mechanism.toml` of the FMU it sits in) and zips them
+//!   deterministically into each FMU with its `modelDescription.xml` (rendered from the rlib: the
+//!   same string as the committed file), its resources, `documentation/index.html` (with the 3D
+//!   view) and `model.png`, into `target/fmu/<modelIdentifier>.fmu`; the binaries without their
+//!   debug info, which stays in `target/` (modules `strip`, `win64`: the win64 DLL when its
+//!   toolchain is installed, else a one-line note; `--platforms` makes the listed ones required).
 //! - `cargo xtask run`: the README's main job: the FMUs, the CLI's default deployments into
 //!   `out/`, each FMU's default experiment through fmpy into `out/fmu/` (CSV and SVG plots), and
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
@@ -18,12 +20,18 @@
 //!   FMU), and the second importer's tests (`tests/fmi-crate`, the `fmi` crate; libclang-dev
 //!   installed when missing).
 //! - `cargo xtask fmi-crate`: those last tests alone (after `cargo xtask fmu`).
+//! - `cargo xtask test` ends with the Windows leg (module `wine`: the win64 binaries under Wine
+//!   with Windows fmpy, `tests/windows`), or says in one line why it skipped it;
+//!   `cargo xtask test-windows` runs that leg alone.
 //!
 //! Every failure ends the task with a one-line message and a non-zero exit code.
 
+mod apt;
 mod doc;
 mod extras;
 mod strip;
+mod win64;
+mod wine;
 
 use screwfmu::fmi2::unit::{Served, Table};
 use screwfmu::sim::{DEFAULT_HOOP_SIDES, Mechanism, MechanismKind};
@@ -44,15 +52,16 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let r = match args.first().map(String::as_str) {
         Some("fmu") => parse_fmu_options(&args[1..]).and_then(|o| match &o.mechanism {
-            Some(file) => build_file_fmu(file, o.out.as_deref()).map(|_| ()),
+            Some(file) => build_file_fmu(&o, file).map(|_| ()),
             None => build_fmus(&o).map(|_| ()),
         }),
         Some("run") => run_main_job(),
         Some("test") => run_tests(),
+        Some("test-windows") => run_windows_tests(),
         Some("fmi-crate") => extras::fmi_crate_tests(),
         _ => Err(
-            "usage: cargo xtask fmu [--hoop-n N | --mechanism FILE [--out PATH]] | run | test \
-                  | fmi-crate"
+            "usage: cargo xtask fmu [--hoop-n N | --mechanism FILE [--out PATH]] \
+             [--platforms linux64,win64] | run | test | test-windows | fmi-crate"
                 .into(),
         ),
     };
@@ -74,6 +83,8 @@ struct FmuOptions {
     mechanism: Option<PathBuf>,
     /// Where to write the mechanism file's FMU (default `target/fmu/<name>.fmu`).
     out: Option<PathBuf>,
+    /// The binaries to build (`--platforms`).
+    platforms: win64::Platforms,
 }
 
 fn parse_fmu_options(args: &[String]) -> Res<FmuOptions> {
@@ -98,6 +109,12 @@ fn parse_fmu_options(args: &[String]) -> Res<FmuOptions> {
             "--out" => {
                 let v = it.next().ok_or("--out needs a path")?;
                 o.out = Some(PathBuf::from(v));
+            }
+            "--platforms" => {
+                let v = it
+                    .next()
+                    .ok_or("--platforms needs a value: linux64,win64")?;
+                o.platforms = win64::Platforms::parse(v)?;
             }
             other => return Err(format!("fmu: unknown option {other}")),
         }
@@ -160,10 +177,30 @@ fn run(cmd: &mut Command, what: &str) -> Res<()> {
 }
 
 fn build_fmus(o: &FmuOptions) -> Res<Vec<PathBuf>> {
-    build_fmus_with(o, &fmu_binary()?)
+    build_fmus_with(o, &fmu_binaries(o.platforms)?)
 }
 
-/// The binary every FMU carries: built once, without debug info (kept beside it in `target/`).
+/// The one binary of each platform that every FMU carries.
+struct Binaries {
+    /// `binaries/linux64/<id>.so`, without debug info.
+    linux64: Option<Vec<u8>>,
+    /// `binaries/win64/<id>.dll`, stripped, its imports checked (module `win64`).
+    win64: Option<Vec<u8>>,
+}
+
+/// The binaries of `platforms`: each built once, without debug info (kept beside it in
+/// `target/`); win64 when its toolchain is present or asked for (module `win64`).
+fn fmu_binaries(platforms: win64::Platforms) -> Res<Binaries> {
+    let linux64 = match platforms.linux64() {
+        true => Some(fmu_binary()?),
+        false => None,
+    };
+    let win64 = platforms.dll(&root(), &reproducible_rustflags())?;
+    Ok(Binaries { linux64, win64 })
+}
+
+/// The linux64 binary every FMU carries: built once, without debug info (kept beside it in
+/// `target/`).
 fn fmu_binary() -> Res<Vec<u8>> {
     let so = build_binary()?;
     let stripped = strip::strip_binary(&so)?;
@@ -176,8 +213,8 @@ fn fmu_binary() -> Res<Vec<u8>> {
     Ok(binary)
 }
 
-/// [`build_fmus`] with the binary already built.
-fn build_fmus_with(o: &FmuOptions, binary: &[u8]) -> Res<Vec<PathBuf>> {
+/// [`build_fmus`] with the binaries already built.
+fn build_fmus_with(o: &FmuOptions, binaries: &Binaries) -> Res<Vec<PathBuf>> {
     let out_dir = root().join("target/fmu");
     let mut fmus = Vec::new();
     for served in units(o) {
@@ -200,7 +237,7 @@ fn build_fmus_with(o: &FmuOptions, binary: &[u8]) -> Res<Vec<PathBuf>> {
             model_file.into_bytes(),
         )];
         let path = out_dir.join(format!("{id}.fmu"));
-        package_fmu(&table, resources, binary, &path)?;
+        package_fmu(&table, resources, binaries, &path)?;
         fmus.push(path);
     }
     Ok(fmus)
@@ -219,12 +256,12 @@ fn example_files() -> Res<Vec<PathBuf>> {
 }
 
 /// Every FMU `cargo xtask test` and `cargo xtask run` use: the built-ins and one per example
-/// mechanism file, with one build of the binary. Returns the FMUs with their mechanisms (none
-/// for the bus).
-fn build_all_fmus() -> Res<Vec<(PathBuf, Option<Mechanism>)>> {
-    let binary = fmu_binary()?;
+/// mechanism file, with one build of each platform's binary. Returns the FMUs with their
+/// mechanisms (none for the bus).
+fn build_all_fmus(platforms: win64::Platforms) -> Res<Vec<(PathBuf, Option<Mechanism>)>> {
+    let binaries = fmu_binaries(platforms)?;
     let o = FmuOptions::default();
-    let mut all: Vec<(PathBuf, Option<Mechanism>)> = build_fmus_with(&o, &binary)?
+    let mut all: Vec<(PathBuf, Option<Mechanism>)> = build_fmus_with(&o, &binaries)?
         .into_iter()
         .zip(
             mechanisms(&o)
@@ -234,7 +271,7 @@ fn build_all_fmus() -> Res<Vec<(PathBuf, Option<Mechanism>)>> {
         )
         .collect();
     for file in example_files()? {
-        let (path, mech) = package_file_fmu(&file, None, &binary)?;
+        let (path, mech) = package_file_fmu(&file, None, &binaries)?;
         all.push((path, Some(mech)));
     }
     Ok(all)
@@ -242,17 +279,21 @@ fn build_all_fmus() -> Res<Vec<(PathBuf, Option<Mechanism>)>> {
 
 /// `cargo xtask fmu --mechanism FILE [--out PATH]`: the FMU of a mechanism file (SPEC §5), with
 /// the file verbatim in its `resources/`, where the binary reads it at `fmi2Instantiate`.
-fn build_file_fmu(file: &Path, out: Option<&Path>) -> Res<PathBuf> {
-    let binary = fmu_binary()?;
-    package_file_fmu(file, out, &binary).map(|r| r.0)
+fn build_file_fmu(o: &FmuOptions, file: &Path) -> Res<PathBuf> {
+    let binaries = fmu_binaries(o.platforms)?;
+    package_file_fmu(file, o.out.as_deref(), &binaries).map(|r| r.0)
 }
 
-/// The FMU of a mechanism file with the binary already built; returns its path and mechanism.
-fn package_file_fmu(file: &Path, out: Option<&Path>, binary: &[u8]) -> Res<(PathBuf, Mechanism)> {
+/// The FMU of a mechanism file with the binaries already built; returns its path and mechanism.
+fn package_file_fmu(
+    file: &Path,
+    out: Option<&Path>,
+    binaries: &Binaries,
+) -> Res<(PathBuf, Mechanism)> {
     use screwfmu::mechanisms::catalogue;
     let (f, bytes) = read_mechanism_file(file)?;
-    f.build_for_motion().map_err(|e| e.to_string())?;
-    let mech = Mechanism::from_file(&f, catalogue::content_digest(&bytes));
+    let model = f.build_for_motion().map_err(|e| e.to_string())?;
+    let mech = Mechanism::from_file(&f, model, catalogue::content_digest(&bytes));
     let table = Served::Mechanism(Box::new(mech.clone())).table();
     let id = table.model_identifier().to_string();
     let path = out.map_or_else(
@@ -260,7 +301,7 @@ fn package_file_fmu(file: &Path, out: Option<&Path>, binary: &[u8]) -> Res<(Path
         Path::to_path_buf,
     );
     let resources = vec![(screwfmu::fmi2::unit::MECHANISM_FILE.to_string(), bytes)];
-    package_fmu(&table, resources, binary, &path)?;
+    package_fmu(&table, resources, binaries, &path)?;
     Ok((path, mech))
 }
 
@@ -283,23 +324,25 @@ fn read_binary(path: &Path) -> Res<Vec<u8>> {
     std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// Writes one FMU: its description, the binary as `binaries/linux64/<id>.so`, the
-/// documentation page and `resources` (name under `resources/`, bytes).
+/// Writes one FMU: its description, the binaries as `binaries/linux64/<id>.so` and
+/// `binaries/win64/<id>.dll`, the documentation page and `resources` (name under `resources/`,
+/// bytes).
 fn package_fmu(
     table: &Table,
     resources: Vec<(String, Vec<u8>)>,
-    binary: &[u8],
+    binaries: &Binaries,
     path: &Path,
 ) -> Res<()> {
     let id = table.model_identifier();
-    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
-        (
-            "modelDescription.xml".into(),
-            table.render().into_bytes(),
-            0o644,
-        ),
-        (format!("binaries/linux64/{id}.so"), binary.to_vec(), 0o755),
-    ];
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![(
+        "modelDescription.xml".into(),
+        table.render().into_bytes(),
+        0o644,
+    )];
+    if let Some(so) = &binaries.linux64 {
+        entries.push((format!("binaries/linux64/{id}.so"), so.clone(), 0o755));
+    }
+    entries.extend(binaries.win64.as_deref().map(|d| win64::entry(id, d)));
     // The page (with its 3D view) and the icon; the page lists the binaries' platforms.
     let platforms = doc::platforms(entries.iter().map(|e| e.0.as_str()));
     let (html, icon) = match table {
@@ -421,7 +464,7 @@ fn venv_python() -> Res<PathBuf> {
 }
 
 fn run_main_job() -> Res<()> {
-    let all = build_all_fmus()?;
+    let all = build_all_fmus(win64::Platforms::Available)?;
     cli_deployments()?;
     let paths: Vec<PathBuf> = all.iter().map(|f| f.0.clone()).collect();
     write_view_pages(&paths)?;
@@ -587,6 +630,14 @@ fn cli_deployments() -> Res<()> {
     Ok(())
 }
 
+/// The Windows leg of `cargo xtask test` alone: the FMUs with both binaries, `pytest
+/// tests/windows` under Wine (docs/windows.md).
+fn run_windows_tests() -> Res<()> {
+    let windows = wine::toolchain_for_tests(&root());
+    build_all_fmus(wine::platforms(&windows))?;
+    wine::run_leg(&root(), &venv_python()?, windows)
+}
+
 /// The memory harness `tests/memcheck.rs` (the packaged FMUs through their C ABI: both drive
 /// modes, both mechanisms and the bus, FMU states, bad calls) under valgrind memcheck: any
 /// invalid read or write, use of uninitialized memory, or definite or indirect leak fails.
@@ -643,6 +694,7 @@ fn memcheck() -> Res<()> {
 }
 
 fn run_tests() -> Res<()> {
+    let t0 = std::time::Instant::now();
     run(
         cargo().args(["fmt", "--all", "--check"]),
         "cargo fmt --check",
@@ -658,7 +710,8 @@ fn run_tests() -> Res<()> {
         ]),
         "cargo clippy",
     )?;
-    build_all_fmus()?;
+    let windows = wine::toolchain_for_tests(&root());
+    build_all_fmus(wine::platforms(&windows))?;
     run(
         cargo().args([
             "test",
@@ -673,10 +726,66 @@ fn run_tests() -> Res<()> {
     ensure_chromium()?;
     run(
         // `--durations`: the slowest tests in the log, to keep CI's time in view.
-        Command::new(py).args(["-m", "pytest", "tests/python", "-q", "--durations=15"]),
+        Command::new(&py).args(["-m", "pytest", "tests/python", "-q", "--durations=15"]),
         "pytest tests/python",
     )?;
     extras::fmi_crate_tests()?;
-    println!("xtask: all tests passed");
+    wine::run_leg(&root(), &py, windows)?;
+    println!(
+        "xtask: all tests passed ({:.0} s)",
+        t0.elapsed().as_secs_f64()
+    );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One FMU with both binaries: the same bytes each time it is packaged (the zip is the same
+    /// function of its entries), one description for both platforms, the binaries under their
+    /// platforms' folders, and the same description as the FMU with the Linux binary alone.
+    #[test]
+    fn an_fmu_with_both_binaries_is_packaged_to_the_same_bytes_with_one_description() {
+        let dir = std::env::temp_dir().join(format!("screwfmu-package-{}", std::process::id()));
+        let both = Binaries {
+            linux64: Some(b"\x7fELF linux64 stand-in".to_vec()),
+            win64: Some(b"MZ win64 stand-in".to_vec()),
+        };
+        let linux_only = Binaries {
+            linux64: both.linux64.clone(),
+            win64: None,
+        };
+        let table = Served::Bus.table();
+        let id = table.model_identifier().to_string();
+        let model = vec![("model.toml".to_string(), b"model = \"bus\"\n".to_vec())];
+        let paths = ["a.fmu", "b.fmu", "linux.fmu"].map(|n| dir.join(n));
+        package_fmu(&table, model.clone(), &both, &paths[0]).unwrap();
+        package_fmu(&table, model.clone(), &both, &paths[1]).unwrap();
+        package_fmu(&table, model, &linux_only, &paths[2]).unwrap();
+        let bytes = paths.each_ref().map(|p| std::fs::read(p).unwrap());
+        assert_eq!(bytes[0], bytes[1]);
+        let entry = |k: usize, name: &str| -> Vec<u8> {
+            use std::io::Read as _;
+            let mut z = zip::ZipArchive::new(std::io::Cursor::new(&bytes[k])).unwrap();
+            let mut out = Vec::new();
+            z.by_name(name).unwrap().read_to_end(&mut out).unwrap();
+            out
+        };
+        let dll = format!("binaries/win64/{id}.dll");
+        let so = format!("binaries/linux64/{id}.so");
+        assert_eq!(&entry(0, &dll), both.win64.as_ref().unwrap());
+        assert_eq!(&entry(0, &so), both.linux64.as_ref().unwrap());
+        assert_eq!(
+            entry(0, "modelDescription.xml"),
+            table.render().into_bytes()
+        );
+        assert_eq!(
+            entry(0, "modelDescription.xml"),
+            entry(2, "modelDescription.xml")
+        );
+        let page = String::from_utf8(entry(0, "documentation/index.html")).unwrap();
+        assert!(page.contains("win64") && page.contains("linux64"));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

@@ -96,7 +96,8 @@ def test_zip_is_a_proper_fmu(ident):
     with zipfile.ZipFile(fmu_file(ident)) as z:
         names = z.namelist()
         assert names == sorted(names)
-        assert set(names) == {
+        # the win64 DLL is there when the Windows toolchain is (tests/windows checks it)
+        assert set(names) - {f"binaries/win64/{ident}.dll"} == {
             "modelDescription.xml",
             f"binaries/linux64/{ident}.so",
             "documentation/index.html",
