@@ -292,7 +292,7 @@ impl Mechanism {
     /// build of the mechanism is a clone (sharing its anchors) with the gravity of the values,
     /// the only parameter (the placement does not depend on it).
     pub fn from_file(file: &MechanismFile, model: Model, digest: String) -> Self {
-        let a = Arc::new(file.assembly().clone());
+        let a = file.assembly();
         let scenario = *file.scenario();
         let from = a.drive_angle;
         let (min, max) = (a.min, a.max);
@@ -324,7 +324,7 @@ impl Mechanism {
             drive_limits: (min, max),
             drive_range_doc: format!("[{min}, {max}] rad (the ends are the end stops)"),
             experiment: (0.0, stop, step),
-            sketch: assembly_sketch(&a),
+            sketch: assembly_sketch(a),
             measures: Vec::new(),
             stops: StopDecl {
                 folded_default: min,
