@@ -76,7 +76,6 @@ fn fmu_path(id: &str) -> std::path::PathBuf {
 /// mechanism as its binary makes it from them. `None` if the FMU is not packaged.
 fn file_fmu(id: &str) -> Option<(CString, screwfmu::sim::Mechanism)> {
     use screwfmu::fmi2::unit::MECHANISM_FILE;
-    use screwfmu::mechanisms::{catalogue, file};
     let mut z = zip::ZipArchive::new(std::fs::File::open(fmu_path(id)).ok()?).unwrap();
     let mut bytes = Vec::new();
     z.by_name(&format!("resources/{MECHANISM_FILE}"))
@@ -86,9 +85,8 @@ fn file_fmu(id: &str) -> Option<(CString, screwfmu::sim::Mechanism)> {
     let dir = std::env::temp_dir().join(format!("screwfmu-bench-{id}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join(MECHANISM_FILE), &bytes).unwrap();
-    let f = file::parse_bytes(&bytes, "resources/mechanism.toml").unwrap();
-    let model = f.build_for_motion().unwrap();
-    let mech = screwfmu::sim::Mechanism::from_file(&f, model, catalogue::content_digest(&bytes));
+    let mech =
+        screwfmu::sim::Mechanism::from_file_bytes(&bytes, "resources/mechanism.toml").unwrap();
     let uri = CString::new(format!("file://{}", dir.display())).unwrap();
     Some((uri, mech))
 }

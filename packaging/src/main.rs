@@ -290,10 +290,9 @@ fn package_file_fmu(
     out: Option<&Path>,
     binaries: &Binaries,
 ) -> Res<(PathBuf, Mechanism)> {
-    use screwfmu::mechanisms::catalogue;
-    let (f, bytes) = read_mechanism_file(file)?;
-    let model = f.build_for_motion().map_err(|e| e.to_string())?;
-    let mech = Mechanism::from_file(&f, model, catalogue::content_digest(&bytes));
+    let bytes = read_mechanism_file(file)?;
+    let mech = Mechanism::from_file_bytes(&bytes, &file.display().to_string())
+        .map_err(|e| e.to_string())?;
     let table = Served::Mechanism(Box::new(mech.clone())).table();
     let id = table.model_identifier().to_string();
     let path = out.map_or_else(
@@ -305,9 +304,9 @@ fn package_file_fmu(
     Ok((path, mech))
 }
 
-/// A mechanism file read and checked (at most [`screwfmu::mechanisms::file::MAX_FILE_BYTES`]
-/// bytes are read), with its bytes.
-fn read_mechanism_file(path: &Path) -> Res<(screwfmu::mechanisms::file::MechanismFile, Vec<u8>)> {
+/// A mechanism file's bytes (at most one more than [`screwfmu::mechanisms::file::MAX_FILE_BYTES`]
+/// are read, so that the reader refuses a larger file).
+fn read_mechanism_file(path: &Path) -> Res<Vec<u8>> {
     use screwfmu::mechanisms::file;
     use std::io::Read as _;
     let f = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -315,9 +314,7 @@ fn read_mechanism_file(path: &Path) -> Res<(screwfmu::mechanisms::file::Mechanis
     f.take(file::MAX_FILE_BYTES as u64 + 1)
         .read_to_end(&mut bytes)
         .map_err(|e| format!("{}: {e}", path.display()))?;
-    let parsed =
-        file::parse_bytes(&bytes, &path.display().to_string()).map_err(|e| e.to_string())?;
-    Ok((parsed, bytes))
+    Ok(bytes)
 }
 
 fn read_binary(path: &Path) -> Res<Vec<u8>> {

@@ -13,7 +13,7 @@ use super::common::{Category, Core, LogRecord, State};
 use super::description;
 use super::instance::{Instance, SavedState};
 use super::status::{Fmi2Error, Fmi2Res};
-use crate::mechanisms::{catalogue, file};
+use crate::mechanisms::file;
 use crate::sim::{Mechanism, MechanismKind};
 use crate::variables::VariableTable;
 use crate::variables::bus::{self as busvars, BusTable};
@@ -278,9 +278,7 @@ impl Served {
         let mech_path = dir.join(MECHANISM_FILE);
         if let Some(bytes) = read_bounded(&mech_path, file::MAX_FILE_BYTES as u64)? {
             let origin = format!("resources/{MECHANISM_FILE}");
-            let f = file::parse_bytes(&bytes, &origin).map_err(|e| e.to_string())?;
-            let model = f.build_for_motion().map_err(|e| e.to_string())?;
-            let m = Mechanism::from_file(&f, model, catalogue::content_digest(&bytes));
+            let m = Mechanism::from_file_bytes(&bytes, &origin).map_err(|e| e.to_string())?;
             return Ok(vec![Served::Mechanism(Box::new(m))]);
         }
         let path = dir.join(MODEL_FILE);

@@ -282,6 +282,16 @@ impl Mechanism {
         (self.builder)(values)
     }
 
+    /// A user's mechanism from the bytes of its file, as the FMU's binary reads it from
+    /// `resources/` and the packaging from disk: parsed ([`file::parse_bytes`], errors naming
+    /// `origin`), checked for motion ([`MechanismFile::build_for_motion`]: DOF 1 at the described
+    /// configuration) and made a mechanism with the digest of exactly these bytes.
+    pub fn from_file_bytes(bytes: &[u8], origin: &str) -> Result<Self, file::FileError> {
+        let f = file::parse_bytes(bytes, origin)?;
+        let model = f.build_for_motion()?;
+        Ok(Self::from_file(&f, model, content_digest(bytes)))
+    }
+
     /// A user's mechanism (SPEC §5) from its checked file: the assembly placed by loop closure,
     /// parameters `g[1..3]` (starting at the file's gravity), the default scenario the file's
     /// (its default experiment stops one communication step early when the scenario ends at an

@@ -9,7 +9,7 @@ use screwfmu::fmi2::description;
 use screwfmu::fmi2::exports::*;
 use screwfmu::fmi2::ffi::*;
 use screwfmu::fmi2::unit::{MECHANISM_FILE, Served};
-use screwfmu::mechanisms::{catalogue, file};
+use screwfmu::mechanisms::file;
 use screwfmu::sim::{Mechanism, MechanismKind};
 use screwfmu::variables::{Causality, VarType, VariableTable};
 use std::ffi::CString;
@@ -23,9 +23,7 @@ fn example(name: &str) -> PathBuf {
 
 /// The mechanism of an example file as the binary makes it from its resources.
 fn file_mechanism(bytes: &[u8]) -> Mechanism {
-    let f = file::parse_bytes(bytes, "resources/mechanism.toml").unwrap();
-    let model = f.build_for_motion().unwrap();
-    Mechanism::from_file(&f, model, catalogue::content_digest(bytes))
+    Mechanism::from_file_bytes(bytes, "resources/mechanism.toml").unwrap()
 }
 
 /// A resource directory holding `bytes` as its mechanism file; returns its `file:` URI.
