@@ -46,6 +46,12 @@ type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2
 type SetInt = unsafe extern "C" fn(fmi2Component, *const u32, usize, *const i32) -> fmi2Status;
 type Free = unsafe extern "C" fn(fmi2Component);
 type RealStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut f64) -> fmi2Status;
+type GetState = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
+type StateSize = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status;
+type Serialize =
+    unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status;
+type Deserialize =
+    unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status;
 
 struct Fns {
     inst: Instantiate,
@@ -59,6 +65,11 @@ struct Fns {
     step: DoStep,
     free: Free,
     real_status: RealStatus,
+    get_state: GetState,
+    free_state: GetState,
+    state_size: StateSize,
+    serialize: Serialize,
+    deserialize: Deserialize,
 }
 
 /// The packaged FMU `<id>.fmu`: in `SCREWFMU_BENCH_FMUS` (another folder of packaged FMUs, for
@@ -143,6 +154,11 @@ fn load(id: &str) -> (Option<libloading::Library>, Fns, &'static str) {
                 step: *lib.get(b"fmi2DoStep\0").unwrap(),
                 free: *lib.get(b"fmi2FreeInstance\0").unwrap(),
                 real_status: *lib.get(b"fmi2GetRealStatus\0").unwrap(),
+                get_state: *lib.get(b"fmi2GetFMUstate\0").unwrap(),
+                free_state: *lib.get(b"fmi2FreeFMUstate\0").unwrap(),
+                state_size: *lib.get(b"fmi2SerializedFMUstateSize\0").unwrap(),
+                serialize: *lib.get(b"fmi2SerializeFMUstate\0").unwrap(),
+                deserialize: *lib.get(b"fmi2DeSerializeFMUstate\0").unwrap(),
             };
             return (Some(lib), fns, "packaged binary");
         }
@@ -160,6 +176,11 @@ fn load(id: &str) -> (Option<libloading::Library>, Fns, &'static str) {
         step: fmi2_do_step,
         free: fmi2_free_instance,
         real_status: fmi2_get_real_status,
+        get_state: fmi2_get_fmu_state,
+        free_state: fmi2_free_fmu_state,
+        state_size: fmi2_serialized_fmu_state_size,
+        serialize: fmi2_serialize_fmu_state,
+        deserialize: fmi2_de_serialize_fmu_state,
     };
     (None, fns, "rlib exports (FMU not packaged)")
 }
@@ -601,7 +622,7 @@ criterion_group!(benches, bench, engine, torque, bus, call_cost, bench_file);
 /// inputs, `fmi2DoStep`, get every Real output and `dof`).
 fn count_calls(n: u64, steps: bool) {
     if steps {
-        return count_steps(n, MechanismKind::TripleSle.mechanism(), None);
+        return count_steps(n, MechanismKind::TripleSle.mechanism(), None, &SLE_COMMAND);
     }
     let mech = MechanismKind::TripleSle.mechanism();
     let (_lib, f, what) = load(&mech.model_identifier);
@@ -636,12 +657,17 @@ fn engine_setup(mech: &screwfmu::sim::Mechanism) -> Engine {
 
 /// `n` motion-driven steps of the first benchmark (set 3 inputs, `fmi2DoStep`, get every Real
 /// output and `dof`) through `mech`'s packaged FMU (`resource`: its resources' URI, for an FMU
-/// from a file). `SCREWFMU_COUNT_FILE_STEPS=N`: the same through `TripleSLE_file.fmu`.
-fn count_steps(n: u64, mech: screwfmu::sim::Mechanism, resource: Option<&CString>) {
+/// from a file). `SCREWFMU_COUNT_FILE_STEPS=N`: the same through `TripleSLE_file.fmu`;
+/// `SCREWFMU_COUNT_HOOP_STEPS=N`: through the N = 12 DoubleHoopTruss (the command of [`bench`]).
+fn count_steps(
+    n: u64,
+    mech: screwfmu::sim::Mechanism,
+    resource: Option<&CString>,
+    command: &dyn Fn(f64) -> [f64; 3],
+) {
     let (_lib, f, what) = load(&mech.model_identifier);
     let table = VariableTable::new(mech);
     let guid = CString::new(description::guid(&table)).unwrap();
-    let command = |t: f64| [0.8 + 0.5 * t.sin(), 0.5 * t.cos(), -0.5 * t.sin()];
     let reals: Vec<u32> = table
         .vars
         .iter()
@@ -655,7 +681,7 @@ fn count_steps(n: u64, mech: screwfmu::sim::Mechanism, resource: Option<&CString
         .collect();
     let mut out = vec![0.0; reals.len()];
     let mut d = [0i32];
-    let c = motion_instance(&f, &guid, resource, &inputs, &command);
+    let c = motion_instance(&f, &guid, resource, &inputs, command);
     // SAFETY: the FMI calling sequence with valid arguments; freed once.
     unsafe {
         for k in 0..n {
@@ -671,6 +697,65 @@ fn count_steps(n: u64, mech: screwfmu::sim::Mechanism, resource: Option<&CString
         "fmi2_step: {n} {} steps through the {what}, {} Real outputs",
         table.mechanism.model_identifier,
         reals.len()
+    );
+}
+
+/// The motion-driven commands of [`bench`] (periodic, inside the drive ranges for any t).
+const SLE_COMMAND: fn(f64) -> [f64; 3] = |t| [0.8 + 0.5 * t.sin(), 0.5 * t.cos(), -0.5 * t.sin()];
+const HOOP_COMMAND: fn(f64) -> [f64; 3] = |t| [1.0 + 0.5 * t.sin(), 0.5 * t.cos(), -0.5 * t.sin()];
+
+/// `SCREWFMU_COUNT_STATE=N`: N round trips of an FMU state through its bytes
+/// (`fmi2SerializedFMUstateSize`, `fmi2SerializeFMUstate`, `fmi2DeSerializeFMUstate`,
+/// `fmi2FreeFMUstate` of the copy) of the TripleSLE torque-driven run ([`SLE_TORQUE_START`])
+/// after 100 steps of 1 ms with every Real output read (so the state holds the integrator's
+/// state, the outputs and the step means); `SCREWFMU_COUNT_HOOP_STATE=N`: the same for the
+/// N = 12 DoubleHoopTruss from its default start (4 000-odd outputs).
+fn count_state(n: u64, hoop: bool) {
+    let mech = if hoop {
+        MechanismKind::DoubleHoop { n: 12 }.mechanism()
+    } else {
+        MechanismKind::TripleSle.mechanism()
+    };
+    let (_lib, f, what) = load(&mech.model_identifier);
+    let table = VariableTable::new(mech);
+    let guid = CString::new(description::guid(&table)).unwrap();
+    let start: &[(&str, f64)] = if hoop { &[] } else { &SLE_TORQUE_START };
+    let comp = torque_instance(&f, &table, &guid, start, None);
+    let reals: Vec<u32> = table
+        .vars
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+        .map(|v| v.vr)
+        .collect();
+    let mut out = vec![0.0; reals.len()];
+    let mut bytes = 0;
+    // SAFETY: the FMI calling sequence with valid arguments; every state and the instance freed
+    // once.
+    unsafe {
+        for k in 0..100 {
+            let t = k as f64 * 1e-3;
+            assert_eq!((f.step)(comp, t, 1e-3, 1), fmi2OK);
+            (f.get)(comp, reals.as_ptr(), reals.len(), out.as_mut_ptr());
+        }
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!((f.get_state)(comp, &mut s), fmi2OK);
+        let mut buf = Vec::new();
+        for _ in 0..n {
+            let mut size = 0;
+            assert_eq!((f.state_size)(comp, s, &mut size), fmi2OK);
+            buf.resize(size, 0);
+            assert_eq!((f.serialize)(comp, s, buf.as_mut_ptr(), size), fmi2OK);
+            let mut copy: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!((f.deserialize)(comp, buf.as_ptr(), size, &mut copy), fmi2OK);
+            assert_eq!((f.free_state)(comp, &mut copy), fmi2OK);
+            bytes = size;
+        }
+        assert_eq!((f.free_state)(comp, &mut s), fmi2OK);
+        (f.free)(comp);
+    }
+    eprintln!(
+        "fmi2_step: {n} FMU-state round trips of {} ({bytes} bytes) through the {what}",
+        table.mechanism.model_identifier
     );
 }
 
@@ -740,7 +825,17 @@ fn main() {
     }
     if let Some(n) = count("SCREWFMU_COUNT_FILE_STEPS") {
         let (uri, mech) = file_fmu(FILE_SLE3).expect("TripleSLE_file.fmu packaged");
-        return count_steps(n, mech, Some(&uri));
+        return count_steps(n, mech, Some(&uri), &SLE_COMMAND);
+    }
+    if let Some(n) = count("SCREWFMU_COUNT_HOOP_STEPS") {
+        let hoop = MechanismKind::DoubleHoop { n: 12 }.mechanism();
+        return count_steps(n, hoop, None, &HOOP_COMMAND);
+    }
+    if let Some(n) = count("SCREWFMU_COUNT_STATE") {
+        return count_state(n, false);
+    }
+    if let Some(n) = count("SCREWFMU_COUNT_HOOP_STATE") {
+        return count_state(n, true);
     }
     // SCREWFMU_BENCH_GROUP=<name>: that group alone (the other groups' setup instantiates FMUs
     // with today's GUIDs, which an older build's FMUs refuse).

@@ -622,10 +622,7 @@ impl VariableTable {
                 .into(),
             Role::Events,
         );
-        let layout = OutputLayout {
-            bodies: mechanism.body_names.len(),
-            measures: mechanism.measures.len(),
-        };
+        let layout = OutputLayout::of(&mechanism);
         for (b, body) in mechanism.body_names.iter().enumerate() {
             for (qi, q) in BODY_QUANTITIES.iter().enumerate() {
                 for i in 0..q.len {

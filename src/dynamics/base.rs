@@ -57,7 +57,7 @@ impl BaseMotion {
 
 /// Mass properties and momenta of the mechanism (every body but the base), in B about its origin,
 /// relative to B.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MassProperties {
     /// Mass (kg).
     pub mass: f64,

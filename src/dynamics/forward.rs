@@ -320,8 +320,22 @@ fn balance(
     } else {
         inverse_dynamics_moving(model, data, qd, 0.0, &inputs.base)
     };
-    let t = inputs.torque + cfg.drive.torque(q, qd, friction_sign);
+    let t = applied_torque(cfg, inputs.torque, q, qd, friction_sign);
     Ok((eom.m, rest, t))
+}
+
+/// The torque applied at the drive joint (N·m): `torque_in` plus the drive model's
+/// ([`DriveModel::torque`]: spring, damping, Coulomb friction with `friction_sign`); not the
+/// stops' reactions, nor the friction that holds a stuck drive. The one place this sum is made:
+/// the equation of motion and the outputs ([`ForwardState::applied_torque`]) both use it.
+pub fn applied_torque(
+    cfg: &ForwardConfig,
+    torque_in: f64,
+    q: f64,
+    qd: f64,
+    friction_sign: f64,
+) -> f64 {
+    torque_in + cfg.drive.torque(q, qd, friction_sign)
 }
 
 /// The torque balance at rest other than friction (N·m): what friction must hold to stick.
@@ -542,6 +556,13 @@ impl ForwardState {
             },
         )?;
         Ok(s)
+    }
+
+    /// The torque applied at the drive at the current time (N·m) under `torque_in`
+    /// ([`applied_torque`]).
+    pub fn applied_torque(&self, cfg: &ForwardConfig, torque_in: f64) -> f64 {
+        let p = self.current();
+        applied_torque(cfg, torque_in, p.q, p.qd, self.friction_sign)
     }
 
     /// The drive's `(q, q̇, q̈)` at the current time.

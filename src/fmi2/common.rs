@@ -418,6 +418,12 @@ impl<'a> Reader<'a> {
     pub fn is_done(&self) -> bool {
         self.pos == self.b.len()
     }
+    /// The bytes not read yet, all taken.
+    pub fn rest(&mut self) -> &'a [u8] {
+        let s = self.b.get(self.pos..).unwrap_or(&[]);
+        self.pos = self.b.len();
+        s
+    }
 }
 
 /// Decodes a `file:` URI (`file:/p`, `file:///p`, `file://localhost/p`; percent-encoded UTF-8;

@@ -2,17 +2,17 @@
 //!
 //! - [`ffi`]: the standard's C types, hand-written.
 //! - [`exports`]: the 25 common and 9 co-simulation functions, each one line into [`guard`].
-//! - [`guard`]: handle check, state mask (the Reference FMUs' table), `catch_unwind`, status
-//!   mapping, poisoning, logging through the importer's logger.
+//! - [`guard`]: handle check, state mask ([`call`]: the Reference FMUs' table), `catch_unwind`,
+//!   status mapping, poisoning, logging through the importer's logger.
 //! - [`handles`]: the one process-wide table behind `fmi2Component` and `fmi2FMUstate`
 //!   (generational handles: nothing the host passes is dereferenced before it is known live);
 //!   [`panics`]: the panic hook that sends a panic's message to the instance's logger.
 //! - [`mod@unit`]: what an instance is — the [`unit::Unit`] trait the exports dispatch to, and the
 //!   models a binary serves; [`common`]: what every unit shares (states, log, identity,
 //!   argument checks, the FMU-state envelope).
-//! - [`instance`]: the safe state machine of a mechanism ([`stepping`]: its motion-driven step
-//!   rule); [`bus_instance`]: of the spacecraft
-//!   bus; [`status`]: results and their `fmi2Status`.
+//! - [`instance`]: the safe state machine of a mechanism over its co-simulation
+//!   ([`crate::sim::CoSim`]); [`bus_instance`]: of the spacecraft bus; [`status`]: results and
+//!   their `fmi2Status`.
 //! - [`description`]: `modelDescription.xml` rendered from a variable table of
 //!   [`crate::variables`] (pure).
 //!
@@ -28,6 +28,7 @@
 #![allow(unsafe_code)]
 
 pub mod bus_instance;
+pub mod call;
 pub mod common;
 pub mod description;
 pub mod exports;
@@ -37,5 +38,4 @@ pub mod handles;
 pub mod instance;
 pub mod panics;
 pub mod status;
-pub mod stepping;
 pub mod unit;

@@ -37,14 +37,17 @@
 //! assert_eq!(sim.dof(), 1);
 //! ```
 
+pub mod cosim;
 mod outputs;
 mod settings;
 mod simulation;
+pub mod stepping;
 
 pub use crate::mechanisms::catalogue::{
     DEFAULT_HOOP_SIDES, DeployedStop, Measure, Mechanism, MechanismKind, Source,
 };
 pub use crate::mechanisms::params::{ParamClass, ParamSpec};
+pub use cosim::{CoSim, CoSimError, CoSimState};
 pub use outputs::{
     BODY_QUANTITIES, BodyQuantity, COUPLING_LEN, COUPLING_QUANTITIES, OutputLayout, PER_BODY,
     STEP_MEAN_LEN, STEP_MEAN_QUANTITY, block_len, slot, step_mean_values,

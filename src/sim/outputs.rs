@@ -275,6 +275,14 @@ pub struct OutputLayout {
 }
 
 impl OutputLayout {
+    /// The layout of `mech`'s outputs: its bodies and deployment measures.
+    pub fn of(mech: &crate::mechanisms::catalogue::Mechanism) -> Self {
+        Self {
+            bodies: mech.body_names.len(),
+            measures: mech.measures.len(),
+        }
+    }
+
     /// Total number of output values.
     pub fn len(&self) -> usize {
         self.measures_start() + self.measures

@@ -65,7 +65,7 @@ pub const STOP_REBOUND: i32 = 1;
 pub const TOLERANCE_RANGE: (f64, f64) = (1e-14, 1e-3);
 
 /// The torque-driven settings of one instance.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ForwardSettings {
     /// Values in [`ForwardParam`] order.
     pub values: [f64; FORWARD_PARAMS],

@@ -287,7 +287,7 @@ fn abi_run_of_the_default_experiment_matches_the_engine() {
 #[test]
 fn issue_12_output_motion_tracks_the_command_to_fourth_order() {
     // β(t) = 1.1 − cos t, so every derivative is bounded by 1. With the jerk estimated from the
-    // previous step's inputs (exact for quartics, `fmi2::stepping`) the step's angle errs by
+    // previous step's inputs (exact for quartics, `sim::stepping`) the step's angle errs by
     // about h⁴/24 |β⁽⁴⁾|, its rate by h³/6, its acceleration by h² (the first step, with no
     // estimate, by the same: the jerk is 0 at t = 0).
     let mech = MechanismKind::TripleSle.mechanism();

@@ -7,7 +7,7 @@ use screwfmu::dynamics::base::{self, BaseMotion};
 use screwfmu::fmi2::description;
 use screwfmu::fmi2::exports::*;
 use screwfmu::fmi2::ffi::*;
-use screwfmu::fmi2::stepping;
+use screwfmu::sim::stepping;
 use screwfmu::sim::{Mechanism, MechanismKind, Simulation, step_mean_values};
 use screwfmu::variables::{Causality, VarType, VariableTable};
 use std::ffi::{CStr, CString, c_char, c_void};
@@ -256,7 +256,7 @@ pub fn grid(mech: &Mechanism) -> Vec<f64> {
 }
 
 /// The Rust reference of a run (no FMI): the engine evaluated at the motion the FMU's stepping
-/// scheme produces (`fmi2::stepping`: the inputs sampled at each step's start carried to its end
+/// scheme produces (`sim::stepping`: the inputs sampled at each step's start carried to its end
 /// with the jerk estimated from the previous step's inputs), with the step means from the
 /// mass properties at both ends. One row per output point, one column per output slot.
 pub fn reference(mech: &Mechanism, values: &[f64], grid: &[f64]) -> Vec<Vec<f64>> {
