@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DoubleHoopTruss" guid="{900b97b1-1d09-8437-965e-754aede94dd8}" description="Overconstrained scissors double-hoop truss deployable antenna mechanism, motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DoubleHoopTruss" guid="{c5e41827-5cef-6b93-b7b2-55d31ba59c78}" description="Overconstrained scissors double-hoop truss deployable antenna mechanism, motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DoubleHoopTruss" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -62,8 +62,8 @@
     <Category name="logEvents" description="Initialization, mobility and state-machine events"/>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
     <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
-    <Category name="logStatusError" description="Messages with status fmi2Error (on by default)"/>
-    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (on by default)"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always logged)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="120.0" stepSize="1.0"/>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpacecraftBus" guid="{23bbb16c-3eba-4c17-6f6b-3d6fb176eefa}" description="Rigid spacecraft bus with quaternion attitude (RK4, substeps of at most 1 ms, inputs held over each step) to couple with a deployable mechanism: force and torque in at the attachment point, the attachment frame&apos;s angular velocity, angular acceleration and acceleration out (SPEC section 4)" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpacecraftBus" guid="{fc3be416-21cd-7b17-f996-8af46a87a5c6}" description="Rigid spacecraft bus with quaternion attitude (RK4, substeps of at most 1 ms, inputs held over each step) to couple with a deployable mechanism: force and torque in at the attachment point, the attachment frame&apos;s angular velocity, angular acceleration and acceleration out (SPEC section 4)" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SpacecraftBus" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -46,8 +46,8 @@
     <Category name="logEvents" description="Initialization, mobility and state-machine events"/>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
     <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
-    <Category name="logStatusError" description="Messages with status fmi2Error (on by default)"/>
-    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (on by default)"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always logged)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.01"/>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TripleSLE" guid="{e7bb50d7-eda1-154c-d895-76de71230fbb}" description="Triple scissor-like-element deployable unit (Sun et al. 2014), motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TripleSLE" guid="{31a798a0-37de-67a8-e5a5-bd946146d23b}" description="Triple scissor-like-element deployable unit (Sun et al. 2014), motion-driven inverse dynamics by screw theory" generationTool="screwfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TripleSLE" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -59,8 +59,8 @@
     <Category name="logEvents" description="Initialization, mobility and state-machine events"/>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
     <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
-    <Category name="logStatusError" description="Messages with status fmi2Error (on by default)"/>
-    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (on by default)"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always logged)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="2.0" stepSize="0.01"/>
   <ModelVariables>

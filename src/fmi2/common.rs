@@ -77,6 +77,16 @@ pub enum Category {
     Fatal = 4,
 }
 
+impl Category {
+    /// Whether messages of this category reach the logger whatever `fmi2SetDebugLogging`
+    /// says: errors and fatal errors do (as in the Modelica Reference FMUs, whose `logError`
+    /// ignores the debug switches), so a host that switches debug logging off, as fmpy and
+    /// FMI++ do after instantiating, still shows why a call returned `fmi2Error`.
+    pub fn always_logged(self) -> bool {
+        matches!(self, Category::Error | Category::Fatal)
+    }
+}
+
 /// A message waiting to be sent to the importer's logger.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct LogRecord {
@@ -105,8 +115,8 @@ pub struct Core {
 impl Core {
     /// The core of a new instance. `resource_location` is the importer's
     /// `fmuResourceLocation`: a `file:` URI is decoded, anything else is ignored with a
-    /// warning (no FMU of this crate needs resources). Errors and fatal errors are logged even
-    /// with `logging_on` false (the Reference FMUs do the same).
+    /// warning (no FMU of this crate needs resources). Errors and fatal errors are logged
+    /// whatever `logging_on` and `fmi2SetDebugLogging` say ([`Category::always_logged`]).
     pub fn new(
         name: &str,
         guid: String,
@@ -150,9 +160,9 @@ impl Core {
         self.resource_dir.as_deref()
     }
 
-    /// Queues a message if its category is on.
+    /// Queues a message if its category is on or is always logged.
     pub fn push_log(&mut self, category: Category, message: String) {
-        if self.log_on[category as usize] {
+        if category.always_logged() || self.log_on[category as usize] {
             self.log.push(LogRecord { category, message });
         }
     }
@@ -163,7 +173,9 @@ impl Core {
     }
 
     /// `fmi2SetDebugLogging`: no categories switches all of them; an unknown category is an
-    /// error and switches none.
+    /// error and switches none. The switches of `logStatusError` and `logStatusFatal` are kept
+    /// but do not silence them ([`Category::always_logged`]): the call controls debug output,
+    /// not the reasons of failed calls.
     pub fn set_debug_logging(
         &mut self,
         on: bool,

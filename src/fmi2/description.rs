@@ -13,7 +13,8 @@ use crate::variables::{
 use std::fmt::Write as _;
 
 /// The log categories declared in `<LogCategories>` (name, description). The FMU logs each
-/// message under one of them; `fmi2SetDebugLogging` switches them.
+/// message under one of them; `fmi2SetDebugLogging` switches them, except errors and fatal
+/// errors, which are always logged.
 pub const LOG_CATEGORIES: [(&str, &str); 5] = [
     (
         "logEvents",
@@ -23,11 +24,11 @@ pub const LOG_CATEGORIES: [(&str, &str); 5] = [
     ("logStatusDiscard", "Messages with status fmi2Discard"),
     (
         "logStatusError",
-        "Messages with status fmi2Error (on by default)",
+        "Messages with status fmi2Error (always logged)",
     ),
     (
         "logStatusFatal",
-        "Messages with status fmi2Fatal (on by default)",
+        "Messages with status fmi2Fatal (always logged)",
     ),
 ];
 

@@ -336,13 +336,21 @@ fn instantiate_checks_guid_and_type_and_tolerates_null_callbacks_and_uris() {
 #[test]
 fn debug_logging_switches_categories() {
     let f = Fixture::new(false);
-    let cat = CString::new("logStatusError").unwrap();
+    let events = CString::new("logEvents").unwrap();
     let unknown = CString::new("logNothing").unwrap();
     // SAFETY: live instance, valid category arrays.
     unsafe {
-        assert_eq!(fmi2_set_debug_logging(f.c, 0, 1, &cat.as_ptr()), fmi2OK);
-        assert_eq!(f.step(0.0, 1.0), fmi2Error);
-        assert!(f.take_log().is_empty());
+        // All on, then logEvents off: initialization's mobility event is not logged.
+        assert_eq!(fmi2_set_debug_logging(f.c, 1, 0, null()), fmi2OK);
+        assert_eq!(fmi2_set_debug_logging(f.c, 0, 1, &events.as_ptr()), fmi2OK);
+        assert_eq!(fmi2_setup_experiment(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2_enter_initialization_mode(f.c), fmi2OK);
+        assert_eq!(fmi2_exit_initialization_mode(f.c), fmi2OK);
+        assert!(
+            !f.take_log().iter().any(|l| l.1 == "logEvents"),
+            "logEvents was switched off"
+        );
+        assert_eq!(fmi2_reset(f.c), fmi2OK);
         assert_eq!(fmi2_set_debug_logging(f.c, 1, 0, null()), fmi2OK);
         assert_eq!(
             fmi2_set_debug_logging(f.c, 1, 1, &unknown.as_ptr()),
@@ -368,6 +376,41 @@ fn debug_logging_switches_categories() {
     let s = unsafe { fmi2_set_debug_logging(f.c, 1, 1, &bad.as_ptr()) };
     assert_eq!(s, fmi2Error);
     assert!(f.last_error().contains("\"%s%n%d\""));
+}
+
+/// Errors and fatal errors reach the logger whatever `fmi2SetDebugLogging` says: fmpy (without
+/// `debug_logging`) and FMI++ call `fmi2SetDebugLogging(c, fmi2False, 0, NULL)` right after
+/// instantiating, and a user must still see why a call failed. Switching the error category
+/// off by name does not silence it either; the debug category does go quiet.
+#[test]
+fn errors_are_logged_with_debug_logging_off() {
+    let f = Fixture::new(false);
+    let errors = CString::new("logStatusError").unwrap();
+    let dm = vr(&f.t, "driveMode");
+    // SAFETY: live instance, valid category arrays and one-element value arrays.
+    unsafe {
+        // As a host with logging on at instantiation and fmpy's call after it.
+        assert_eq!(fmi2_set_debug_logging(f.c, fmi2True, 0, null()), fmi2OK);
+        assert_eq!(fmi2_set_debug_logging(f.c, fmi2False, 0, null()), fmi2OK);
+        assert_eq!(fmi2_set_integer(f.c, &dm, 1, &2), fmi2Error);
+        let log = f.take_log();
+        assert_eq!(log.len(), 1, "{log:?}");
+        assert_eq!(log[0].0, fmi2Error);
+        assert_eq!(log[0].1, "logStatusError");
+        assert!(log[0].2.contains("driveMode = 2 must be 0 or 1"), "{log:?}");
+        assert_eq!(
+            fmi2_set_debug_logging(f.c, fmi2False, 1, &errors.as_ptr()),
+            fmi2OK
+        );
+        // A step before initialization: refused by the state mask, and said so.
+        assert_eq!(f.step(0.0, 1.0), fmi2Error);
+        assert!(f.last_error().contains("fmi2DoStep"));
+        // Debug output stays off: initialization's mobility event is not logged.
+        assert_eq!(fmi2_setup_experiment(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2_enter_initialization_mode(f.c), fmi2OK);
+        assert_eq!(fmi2_exit_initialization_mode(f.c), fmi2OK);
+    }
+    assert!(f.take_log().is_empty());
 }
 
 #[test]
