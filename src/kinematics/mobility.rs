@@ -1,8 +1,12 @@
-//! Mobility from the rank of the screw constraint matrix.
+//! Mobility from the rank of the screw constraint matrix, and, where the DOF is not 1 at a
+//! regular configuration, why ([`Explanation`]): the free motions as joint rates (a basis of
+//! the matrix's null space) or the motion the constraints block (the right singular vector of
+//! the smallest singular value).
 
 use super::{KinematicsError, constraint_matrix};
 use crate::model::{Data, Model};
 use crate::screw::Twist;
+use nalgebra::DMatrix;
 
 /// Singular values below `RANK_TOLERANCE · max(rows, cols) · σ_max` count as zero: the numpy /
 /// LAPACK convention, i.e. the size of the rounding error of the matrix entries (ε ≈ 2.2e-16
@@ -44,6 +48,40 @@ pub struct MobilityReport {
     pub regular_q: f64,
     /// How the rank was computed (never `Auto`).
     pub method: RankMethod,
+    /// Why the DOF is not 1, at a regular configuration analysed by SVD; `None` otherwise.
+    pub explanation: Option<Explanation>,
+}
+
+/// A joint-rate vector: `(joint name, rate)` for every joint whose rate is not zero (below
+/// [`RATE_ZERO`] times the largest it is), in joint order, scaled so that the largest rate is
+/// +1 (the rates are relative: any multiple is the same motion).
+pub type JointRates = Vec<(String, f64)>;
+
+/// Components of a unit joint-rate vector below this share of its largest are reported as zero.
+/// They are the rounding of an exact zero: singular vectors are accurate to about
+/// ε · σ_max / gap (Wedin's theorem), ≈ 1e-13 at the gaps of regular configurations (≥ 1e-3);
+/// a genuine rate a billion times smaller than the largest is no visible motion either.
+pub const RATE_ZERO: f64 = 1e-9;
+
+/// Why a mechanism has DOF ≠ 1 at a regular configuration, in joint rates.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Explanation {
+    /// DOF > 1: a basis of the free motions (the null space of the constraint matrix), one
+    /// vector per degree of freedom, in reduced echelon form: each has rate 1 at a joint of its
+    /// own (before scaling) where the others have 0, so independent sub-mechanisms (a hinge on a
+    /// tip body, a second loop's motion) come out as separate vectors.
+    FreeMotions(Vec<JointRates>),
+    /// DOF 0: the motion the constraints block the least, the right singular vector of the
+    /// smallest singular value `sigma` (relative to the largest). The joints with a rate in it
+    /// are those whose axes lock the mechanism: a small `sigma` means that moving them
+    /// violates the loop closure only slightly (an axis a little off where a mobile mechanism
+    /// would have it).
+    Locked {
+        /// The smallest singular value over the largest.
+        sigma: f64,
+        /// The blocked motion.
+        motion: JointRates,
+    },
 }
 
 /// How the rank of the constraint matrix is computed.
@@ -130,7 +168,112 @@ pub fn mobility_at_with(
         regular_dof: dof,
         regular_q: q,
         method,
+        explanation: None,
     })
+}
+
+/// The [`Explanation`] of a DOF ≠ 1 at `q` from the SVD of the (scaled) constraint matrix,
+/// padded with zero rows to be at least square so that the SVD gives the whole null space.
+fn explain(model: &Model, q: f64, dof: usize) -> Result<Option<Explanation>, KinematicsError> {
+    let cols = model.njoints();
+    let rows = 6 * model.topology.loops.len();
+    if dof == 1 || cols == 0 {
+        return Ok(None);
+    }
+    let mut placement = crate::model::Placement::default();
+    super::place(model, q, &mut placement)?;
+    let screws: Vec<Twist> = placement
+        .joints
+        .iter()
+        .map(|jp| Twist::revolute(&jp.axis, &jp.point))
+        .collect();
+    let a = constraint_matrix(model, &screws, true);
+    let mut padded = DMatrix::zeros(rows.max(cols), cols);
+    padded.rows_mut(0, rows).copy_from(&a);
+    let svd = padded.svd(false, true);
+    let Some(v_t) = svd.v_t else {
+        return Ok(None);
+    };
+    // Rows of Vᵀ by increasing singular value.
+    let mut order: Vec<usize> = (0..svd.singular_values.len()).collect();
+    order.sort_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]));
+    let smax = order
+        .last()
+        .map_or(0.0, |&i| svd.singular_values[i])
+        .max(f64::MIN_POSITIVE);
+    let names = |v: &[f64]| -> JointRates { joint_rates(model, v) };
+    if dof == 0 {
+        let Some(&k) = order.first() else {
+            return Ok(None);
+        };
+        let v: Vec<f64> = v_t.row(k).iter().copied().collect();
+        return Ok(Some(Explanation::Locked {
+            sigma: svd.singular_values[k] / smax,
+            motion: names(&v),
+        }));
+    }
+    // A basis of the null space, then its reduced row echelon form with complete pivoting.
+    let mut basis: Vec<Vec<f64>> = order
+        .iter()
+        .take(dof)
+        .map(|&k| v_t.row(k).iter().copied().collect())
+        .collect();
+    let mut pivots: Vec<usize> = Vec::new();
+    for i in 0..basis.len() {
+        let mut best = (i, 0, 0.0_f64);
+        for (r, row) in basis.iter().enumerate().skip(i) {
+            for (c, x) in row.iter().enumerate() {
+                if !pivots.contains(&c) && x.abs() > best.2 {
+                    best = (r, c, x.abs());
+                }
+            }
+        }
+        let (r, c, _) = best;
+        basis.swap(i, r);
+        pivots.push(c);
+        let p = basis[i][c];
+        if p == 0.0 {
+            continue;
+        }
+        for x in basis[i].iter_mut() {
+            *x /= p;
+        }
+        let pivot_row = basis[i].clone();
+        for (r, row) in basis.iter_mut().enumerate() {
+            if r != i {
+                let f = row[c];
+                for (x, y) in row.iter_mut().zip(&pivot_row) {
+                    *x -= f * y;
+                }
+            }
+        }
+    }
+    Ok(Some(Explanation::FreeMotions(
+        basis.iter().map(|v| names(v)).collect(),
+    )))
+}
+
+/// `v` as named joint rates, scaled so that its largest-magnitude rate is +1, without the
+/// rates below [`RATE_ZERO`] of it.
+fn joint_rates(model: &Model, v: &[f64]) -> JointRates {
+    let big = v
+        .iter()
+        .copied()
+        .fold(0.0_f64, |m, x| if x.abs() > m.abs() { x } else { m });
+    if big == 0.0 {
+        return Vec::new();
+    }
+    v.iter()
+        .zip(&model.joints)
+        .filter(|(x, _)| (*x / big).abs() >= RATE_ZERO)
+        .map(|(x, j)| (j.name.clone(), x / big))
+        .collect()
+}
+
+/// `name rate, name rate, …` with four significant digits.
+fn render_rates(v: &JointRates) -> String {
+    let parts: Vec<String> = v.iter().map(|(n, x)| format!("{n} {x:.4}")).collect();
+    parts.join(", ")
 }
 
 /// The mobility report at `q`, flagged singular when a nearby configuration (a step of
@@ -168,6 +311,9 @@ pub fn mobility_with(
         report.regular_dof = b.dof;
         report.regular_q = b.q;
     }
+    if !report.singular && report.method == RankMethod::Svd {
+        report.explanation = explain(model, q, report.dof)?;
+    }
     Ok(report)
 }
 
@@ -200,11 +346,49 @@ impl std::fmt::Display for MobilityReport {
                 f,
                 "{what} {:.3e} (smallest kept) / {:.3e} (largest dropped)",
                 self.sigma_gap.0, z
-            ),
+            )?,
             None => writeln!(
                 f,
                 "{what} {:.3e} (smallest kept), none dropped",
                 self.sigma_gap.0
+            )?,
+        }
+        writeln!(f, "rank threshold:         {}", self.threshold_text())?;
+        match &self.explanation {
+            Some(Explanation::FreeMotions(m)) => {
+                for (k, v) in m.iter().enumerate() {
+                    let label = format!("free motion {}:", k + 1);
+                    writeln!(f, "{label:<24}joint rates {}", render_rates(v))?;
+                }
+                Ok(())
+            }
+            Some(Explanation::Locked { sigma, motion }) => writeln!(
+                f,
+                "locked by:              joint rates {} (the motion the loops block the \
+                 least: its singular value is {sigma:.3e} of the largest; these joints' axes \
+                 lock the mechanism)",
+                render_rates(motion)
+            ),
+            None => Ok(()),
+        }
+    }
+}
+
+impl MobilityReport {
+    /// The rank threshold and what the gap means, as the report says it.
+    fn threshold_text(&self) -> String {
+        match self.method {
+            RankMethod::SparseQr => format!(
+                "{:.0e} of the largest column norm (Heath 1982); pivots above it count. A wide \
+                 gap around it: a clear rank; a smallest kept pivot near it: a configuration \
+                 near a singular one",
+                super::sparse::SPARSE_RANK_TOLERANCE
+            ),
+            _ => format!(
+                "{:.3e} of the largest singular value (16 ε · max(rows, cols): the rounding \
+                 of the matrix entries); values above it count. A wide gap around it: a clear \
+                 rank; a smallest kept value near it: a configuration near a singular one",
+                RANK_TOLERANCE * self.rows.max(self.joints) as f64
             ),
         }
     }

@@ -23,8 +23,8 @@ pub mod sparse;
 
 pub use constraints::constraint_matrix;
 pub use mobility::{
-    AUTO_SVD_MAX_JOINTS, MobilityReport, RankMethod, mobility, mobility_at, mobility_at_with,
-    mobility_with,
+    AUTO_SVD_MAX_JOINTS, Explanation, JointRates, MobilityReport, RATE_ZERO, RankMethod, mobility,
+    mobility_at, mobility_at_with, mobility_with,
 };
 pub use solve::SolveError;
 

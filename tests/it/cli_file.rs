@@ -719,3 +719,109 @@ fn view_of_every_example_file_writes_its_3d_page_and_a_bad_file_is_one_line_with
     assert!(!Path::new(out).exists(), "no page for a bad file");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Bennett's linkage (the example file) with a tip body on one more hinge `E` off the crank: a
+/// tree branch outside the loop, so DOF 2.
+fn bennett_with_a_tip_hinge() -> String {
+    std::fs::read_to_string(example("bennett.toml")).unwrap()
+        + r#"
+[[body]]
+name = "tip"
+mass = 0.1
+com = [0.9, 0.8, 0.1]
+inertia = [0.001, 0.001, 0.001, 0.0, 0.0, 0.0]
+
+[[joint]]
+name = "E"
+bodies = ["crank", "tip"]
+point = [0.76, 0.64, 0.0]
+axis = [1.0, 0.0, 0.0]
+"#
+}
+
+/// The joint rates of a report line `... joint rates A 1.0000, B -0.4565 ...` (up to a
+/// parenthesis).
+fn rates(line: &str) -> Vec<(String, f64)> {
+    let list = line.split("joint rates ").nth(1).unwrap();
+    let list = list.split(" (").next().unwrap();
+    list.split(", ")
+        .map(|p| {
+            let (n, x) = p.rsplit_once(' ').unwrap();
+            (n.to_string(), x.parse().unwrap())
+        })
+        .collect()
+}
+
+/// Rates are printed with 4 decimals: half a unit of the last digit.
+const PRINTED_RATE: f64 = 5e-5;
+
+#[test]
+fn a_dof_2_file_names_its_free_motions_as_joint_rates() {
+    let dir = scratch("tiphinge");
+    let path = dir.join("tip.toml");
+    std::fs::write(&path, bennett_with_a_tip_hinge()).unwrap();
+    let o = screwfmu(&["mobility", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r = stdout(&o);
+    assert_eq!(field(&r, "DOF"), "2", "{r}");
+    assert!(r.contains("rank threshold:"), "{r}");
+    let mut m = [
+        rates(field(&r, "free motion 1")),
+        rates(field(&r, "free motion 2")),
+    ];
+    m.sort_by_key(|v| v.len());
+    // The tip's hinge alone, and the Bennett motion without it.
+    assert_eq!(m[0], vec![("E".to_string(), 1.0)], "{r}");
+    let names: Vec<&str> = m[1].iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["A", "B", "C", "D"], "{r}");
+    // Bennett (1903): θ3 = −θ1 and θ4 = −θ2, so the rates of C and D are −A's and −B's.
+    let x: Vec<f64> = m[1].iter().map(|(_, x)| *x).collect();
+    assert!((x[0] - 1.0).abs() <= PRINTED_RATE && (x[2] + 1.0).abs() <= PRINTED_RATE, "{r}");
+    assert!((x[1] + x[3]).abs() <= 2.0 * PRINTED_RATE, "{r}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The Bennett example with joint B's axis turned by `deg` degrees about `B × z`.
+fn bennett_with_b_tilted(deg: f64) -> String {
+    let a = nalgebra::Vector3::new(0.308854411682284, -0.3666848775860826, 0.8775825618903728);
+    let n = a.cross(&nalgebra::Vector3::z()).normalize();
+    let b = nalgebra::Rotation3::new(n * deg.to_radians()) * a;
+    let text = std::fs::read_to_string(example("bennett.toml")).unwrap();
+    let old = "axis = [0.308854411682284, -0.3666848775860826, 0.8775825618903728]";
+    assert!(text.contains(old));
+    text.replace(old, &format!("axis = [{}, {}, {}]", b.x, b.y, b.z))
+}
+
+#[test]
+fn a_dof_0_file_names_the_joints_that_lock_it() {
+    let dir = scratch("tilted");
+    let mut sigma = Vec::new();
+    for deg in [2.9, 1.45] {
+        let path = dir.join(format!("tilt{deg}.toml"));
+        std::fs::write(&path, bennett_with_b_tilted(deg)).unwrap();
+        let o = screwfmu(&["mobility", path.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let r = stdout(&o);
+        assert_eq!(field(&r, "DOF"), "0", "{r}");
+        assert_eq!(field(&r, "configuration"), "regular", "{r}");
+        let locked = field(&r, "locked by");
+        let v = rates(locked);
+        let names: Vec<&str> = v.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(names, ["A", "B", "C", "D"], "{r}");
+        // Near the Bennett motion it would have untilted (A 1, C −1, B = −D).
+        assert!((v[0].1 - 1.0).abs() <= PRINTED_RATE && (v[2].1 + 1.0).abs() < 0.05, "{r}");
+        let s: f64 = locked
+            .split("singular value is ")
+            .nth(1)
+            .and_then(|t| t.split(' ').next())
+            .unwrap()
+            .parse()
+            .unwrap();
+        sigma.push(s);
+    }
+    // The blocking singular value is first-order in the tilt: half the tilt, half the value
+    // (the second-order term is of relative size δ ≈ 0.05 rad; 3 printed digits).
+    let ratio = sigma[0] / sigma[1];
+    assert!((ratio - 2.0).abs() < 0.1, "{sigma:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
