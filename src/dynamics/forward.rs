@@ -176,6 +176,16 @@ pub enum ForwardError {
     /// The generalized inertia is not positive and finite.
     #[error("the generalized inertia is {0} at q = {1} rad")]
     Inertia(f64, f64),
+    /// The start angle is not between the end stops.
+    #[error("start angle {q0} rad is outside the end stops [{folded}, {deployed}] rad")]
+    StartOutsideStops {
+        /// The start angle (rad).
+        q0: f64,
+        /// The folded stop (rad).
+        folded: f64,
+        /// The deployed stop (rad).
+        deployed: f64,
+    },
     /// The step size fell below the minimum.
     #[error("step size {h:e} s below the minimum at t = {t} s")]
     StepTooSmall {
@@ -509,9 +519,10 @@ impl ForwardState {
             }
         }
         if !(q0 >= cfg.stops.folded && q0 <= cfg.stops.deployed) {
-            return Err(ForwardError::Invalid {
-                what: "start angle (outside the end stops)",
-                value: q0,
+            return Err(ForwardError::StartOutsideStops {
+                q0,
+                folded: cfg.stops.folded,
+                deployed: cfg.stops.deployed,
             });
         }
         let mut s = Self {

@@ -353,7 +353,7 @@ impl Instance {
         }
         let [q, qd, qdd] = [0, 1, 2].map(|k| self.v.inputs[k]);
         let base = self.base_motion();
-        self.ensure_sim(q)?;
+        self.ensure_sim(q, "angle_in")?;
         let mut out = std::mem::take(&mut self.v.outputs);
         let r = match self.sim.as_mut() {
             Some(sim) => sim.evaluate_moving(q, qd, qdd, &base, &mut out).map(Some),
@@ -382,12 +382,25 @@ impl Instance {
     /// speed_start)` and the outputs there. Leaves the values unchanged on error.
     fn compute_initial_torque_driven(&mut self) -> Result<(), Fmi2Error> {
         let (q0, qd0) = (self.v.angle_start, self.v.speed_start);
-        self.ensure_sim(q0)?;
+        self.ensure_sim(q0, "angle_start")?;
         let cfg = self
             .table
             .mechanism
             .forward_config(&self.v.params, &self.v.fwd)
             .map_err(|e| Fmi2Error::error(format!("torque-driven settings: {e}")))?;
+        // The start inside the end stops, said with the parameters' names (the engine's check
+        // below knows no names).
+        if !(q0 >= cfg.stops.folded && q0 <= cfg.stops.deployed) {
+            use crate::mechanisms::catalogue::DeployedStop;
+            let deployed = match &self.table.mechanism.stops.deployed {
+                DeployedStop::Setting { name, .. } | DeployedStop::Parameter { name } => name,
+            };
+            return Err(Fmi2Error::error(format!(
+                "angle_start = {q0} rad is outside the end stops [angle_min, {deployed}] = [{}, {}] \
+                 rad: move angle_start or the stop",
+                cfg.stops.folded, cfg.stops.deployed
+            )));
+        }
         let t0 = self.v.start_time;
         let inputs = self.drive_inputs(t0);
         let torque = inputs.torque;
@@ -587,13 +600,15 @@ impl Instance {
         )
     }
 
-    /// Makes sure the simulation exists for the current parameters (mobility at `q0`).
-    fn ensure_sim(&mut self, q0: f64) -> Result<(), Fmi2Error> {
+    /// Makes sure the simulation exists for the current parameters (mobility at `q0`, the value
+    /// of `what`, which a failure names).
+    fn ensure_sim(&mut self, q0: f64, what: &str) -> Result<(), Fmi2Error> {
         if self.sim.is_some() && self.sim_params == self.v.params {
             return Ok(());
         }
-        let sim = Simulation::new(&self.table.mechanism, &self.v.params, q0)
-            .map_err(|e| Fmi2Error::error(format!("cannot build the model: {e}")))?;
+        let sim = Simulation::new(&self.table.mechanism, &self.v.params, q0).map_err(|e| {
+            Fmi2Error::error(format!("cannot build the model at {what} = {q0} rad: {e}"))
+        })?;
         self.sim = Some(sim);
         self.sim_params = self.v.params.clone();
         Ok(())
@@ -617,11 +632,19 @@ impl Instance {
             .as_ref()
             .map(|s| s.model().drive_range)
             .ok_or_else(|| Fmi2Error::error("the model was not built"))?;
-        if !sim.contains(qa) {
+        // NOTE: a file mechanism's model range carries the loop closure's continuation margin
+        // beyond the user's [min, max]; the check and the message use the user's range.
+        let mech = &self.table.mechanism;
+        let range_doc = match mech.source {
+            crate::mechanisms::catalogue::Source::File { .. } => mech.drive_range_doc.clone(),
+            _ => sim.describe(),
+        };
+        let admissible =
+            |q: f64| sim.contains(q) && q >= mech.drive_limits.0 && q <= mech.drive_limits.1;
+        if !admissible(qa) {
             return Err(Fmi2Error::error(format!(
-                "angle_in = {qa} rad at t = {tc} is outside the admissible range {} of {}",
-                sim.describe(),
-                self.table.mechanism.drive_symbol
+                "angle_in = {qa} rad at t = {tc} is outside the admissible range {range_doc} of {}",
+                mech.drive_symbol
             )));
         }
         let jerk = self
@@ -631,12 +654,11 @@ impl Instance {
             .unwrap_or(0.0);
         let snap_d = self.v.snap_in.unwrap_or(0.0);
         let (q, qd, qdd) = stepping::carry(qa, qv, qacc, jerk, snap_d, h);
-        if !sim.contains(q) {
+        if !admissible(q) {
             return Err(Fmi2Error::error(format!(
                 "the commanded motion reaches {} = {q} rad at t = {t_end} (angle_in + speed_in*h \
-                 + accel_in*h^2/2 + jerk*h^3/6), outside the admissible range {}",
-                self.table.mechanism.drive_symbol,
-                sim.describe()
+                 + accel_in*h^2/2 + jerk*h^3/6), outside the admissible range {range_doc}",
+                mech.drive_symbol,
             )));
         }
         let start = self
@@ -1047,7 +1069,7 @@ impl Instance {
             State::StepComplete | State::StepFailed | State::Terminated
         ) {
             let q0 = self.v.motion[0];
-            if let Err(e) = self.ensure_sim(q0) {
+            if let Err(e) = self.ensure_sim(q0, "the state's angle") {
                 self.v = old;
                 return Err(e);
             }

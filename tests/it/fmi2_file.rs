@@ -474,3 +474,70 @@ fn issue_10_a_file_mechanisms_builds_share_its_placement_and_take_the_gravity() 
         .expect("NaN gravity refused");
     assert!(e.to_string().contains('g'), "{e}");
 }
+
+/// Every message about the drive angle gives the user's range, `[drive.min, drive.max]` of the
+/// file (never the loop closure's continuation margin beyond it), and names the input or
+/// parameter it is about.
+#[test]
+fn a_file_fmus_range_messages_give_the_users_range_and_name_the_value() {
+    // The messages of the whole experiment, with `what` set to `q` (after initialization for
+    // angle_in, before it for the others, torque-driven for angle_start and angle_min).
+    let run = |what: &str, q: f64| -> Vec<String> {
+        let (f, dir) = open("bennett.toml");
+        let dm = f.vr("driveMode");
+        // SAFETY: live instance, one-element arrays.
+        unsafe {
+            if what != "angle_in" {
+                assert_eq!(fmi2_set_integer(f.c, &dm, 1, &1), fmi2OK);
+                let v = f.vr(what);
+                assert_eq!(fmi2_set_real(f.c, &v, 1, &q), fmi2OK);
+            }
+            assert_eq!(fmi2_setup_experiment(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!(fmi2_enter_initialization_mode(f.c), fmi2OK);
+            let s = fmi2_exit_initialization_mode(f.c);
+            if what == "angle_in" {
+                assert_eq!(s, fmi2OK);
+                let v = f.vr("angle_in");
+                assert_eq!(fmi2_set_real(f.c, &v, 1, &q), fmi2OK);
+                let (w, mut x) = (f.vr("angle"), 0.0);
+                assert_eq!(fmi2_get_real(f.c, &w, 1, &mut x), fmi2Error);
+                assert_eq!(fmi2_do_step(f.c, 0.0, 0.01, fmi2True), fmi2Error);
+            } else {
+                assert_eq!(s, fmi2Error);
+            }
+        }
+        let log: Vec<String> = f
+            .log
+            .lock()
+            .unwrap()
+            .iter()
+            .filter(|l| l.0 == fmi2Error)
+            .map(|l| l.2.clone())
+            .collect();
+        let _ = std::fs::remove_dir_all(&dir);
+        log
+    };
+    // Beyond drive.max = 2.9 but inside the model's continuation margin (5 % of the range).
+    let log = run("angle_in", 3.1);
+    assert_eq!(log.len(), 2, "{log:?}");
+    for m in &log {
+        assert!(m.contains("3.1 rad") && m.contains("[0.2, 2.9] rad"), "{m}");
+    }
+    assert!(
+        log[1].starts_with("fmi2DoStep: angle_in = 3.1 rad"),
+        "{log:?}"
+    );
+    let log = run("angle_start", 2.95);
+    assert_eq!(log.len(), 1, "{log:?}");
+    assert!(log[0].contains("angle_start = 2.95 rad"), "{log:?}");
+    assert!(log[0].contains("[0.2, 2.9] rad"), "{log:?}");
+    // A folded stop above the start (drive.angle = 0.7): the start and the stops, by name.
+    let log = run("angle_min", 0.8);
+    assert_eq!(log.len(), 1, "{log:?}");
+    assert!(
+        log[0].contains(
+            "angle_start = 0.7 rad is outside the end stops [angle_min, angle_max] = [0.8, 2.9] rad"
+        ),
+        "{log:?}"
+    );
+}

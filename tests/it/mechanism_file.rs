@@ -552,6 +552,23 @@ fn numbers_are_finite_in_range_and_physical() {
             "fourbar.toml:29:12",
             &["not positive semi-definite"],
         ),
+        // Positive definite but no rigid body: 0.001 + 0.001 < 0.025.
+        (
+            "inertia = [0.001, 0.2, 0.2, 0.0, 0.0, 0.0]",
+            "inertia = [0.001, 0.001, 0.025, 0.0, 0.0, 0.0]",
+            "fourbar.toml:29:12",
+            &[
+                "the inertia of body 'coupler' has principal moments [0.001, 0.001, 0.025] kg·m²",
+                "violate the triangle inequality (0.001 + 0.001 < 0.025)",
+            ],
+        ),
+        // The same violation in a rotated frame: found from the principal moments.
+        (
+            "inertia = [0.001, 0.2, 0.2, 0.0, 0.0, 0.0]",
+            "inertia = [0.013, 0.013, 0.001, 0.012, 0.0, 0.0]",
+            "fourbar.toml:29:12",
+            &["violate the triangle inequality"],
+        ),
     ];
     for (from, to, at, expected) in cases {
         expect_error(&edit(from, to), at, expected);

@@ -256,6 +256,21 @@ pub enum FileError {
         /// The most negative eigenvalue.
         eigenvalue: f64,
     },
+    /// An inertia tensor whose principal moments violate the triangle inequality: each
+    /// principal moment is the sum of two of the three second moments of mass (`I_1 = ∫ y² + z²
+    /// dm`, …), so `I_1 + I_2 ≥ I_3` for every rigid body.
+    #[error(
+        "{at}: the inertia of body '{body}' has principal moments [{}, {}, {}] kg·m², which violate the triangle inequality ({} + {} < {}): no rigid body has them; expected I_1 + I_2 >= I_3 for the principal moments I_1 <= I_2 <= I_3",
+        moments[0], moments[1], moments[2], moments[0], moments[1], moments[2]
+    )]
+    Triangle {
+        /// Where.
+        at: Location,
+        /// The body.
+        body: String,
+        /// The principal moments, ascending.
+        moments: [f64; 3],
+    },
     /// An inertia tensor (in a value made in code) that is not symmetric.
     #[error("{at}: the inertia of body '{body}' is not symmetric")]
     Asymmetric {

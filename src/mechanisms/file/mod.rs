@@ -46,7 +46,8 @@
 //! or the body/joint name and what was expected: text that is not TOML, unknown keys (outside
 //! `[extra]`), missing keys, values of the wrong type or length, invalid or duplicate names,
 //! joints naming unknown bodies or one body twice, zero axes, non-finite numbers, numbers beyond
-//! [`MAX_MAGNITUDE`], masses ≤ 0, inertias that are not symmetric positive semi-definite, bodies
+//! [`MAX_MAGNITUDE`], masses ≤ 0, inertias that are not symmetric positive semi-definite or whose
+//! principal moments violate the triangle inequality (`I_1 + I_2 ≥ I_3`: no rigid body), bodies
 //! not connected to the fixed body, `min < angle < max` violated, a scenario out of range, more
 //! than [`MAX_BODIES`] bodies or [`MAX_JOINTS`] joints, more than [`MAX_FILE_BYTES`] bytes.
 //! The mobility is not checked by [`parse`] (`screwfmu mobility` reports any DOF):
@@ -411,6 +412,22 @@ fn negative_eigenvalue(m: &Matrix3<f64>) -> Option<f64> {
     (lo < -PSD_TOLERANCE * hi).then_some(lo * scale)
 }
 
+/// The principal moments (ascending) of a positive semi-definite inertia tensor if they violate
+/// the triangle inequality `I_1 + I_2 ≥ I_3` by more than `PSD_TOLERANCE` times `I_3` (the same
+/// rounding allowance as [`negative_eigenvalue`]: a slender rod, `[0, I, I]`, is on the boundary
+/// and accepted), else `None`.
+fn triangle_violation(m: &Matrix3<f64>) -> Option<[f64; 3]> {
+    let scale = m.amax();
+    if scale <= 0.0 || !scale.is_finite() {
+        return None;
+    }
+    let eig = (m / scale).try_symmetric_eigen(f64::EPSILON, 1000)?;
+    let mut l = [eig.eigenvalues[0], eig.eigenvalues[1], eig.eigenvalues[2]];
+    l.sort_by(f64::total_cmp);
+    let [a, b, c] = l;
+    (a + b < c - PSD_TOLERANCE * c).then(|| l.map(|x| x * scale))
+}
+
 /// What a location refers to.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Item {
@@ -644,6 +661,13 @@ fn check(a: &Assembly, s: &Scenario, src: &Source) -> Result<(), FileError> {
                 at: src.loc(Item::Inertia(k, 0)),
                 body: b.name.clone(),
                 eigenvalue,
+            });
+        }
+        if let Some(moments) = triangle_violation(m) {
+            return Err(FileError::Triangle {
+                at: src.loc(Item::Inertia(k, 0)),
+                body: b.name.clone(),
+                moments,
             });
         }
     }
