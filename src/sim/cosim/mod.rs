@@ -422,7 +422,7 @@ impl CoSim {
         let old = std::mem::replace(&mut self.v, s.clone());
         if rebuild {
             let q0 = self.v.motion[0];
-            if let Err(e) = self.ensure_sim(mech, q0) {
+            if let Err(e) = self.ensure_sim(mech, q0, "the state's angle") {
                 self.v = old;
                 return Err(e);
             }
@@ -443,13 +443,14 @@ impl CoSim {
         DriveInputs::new(self.v.inputs.torque, self.base_motion(), t)
     }
 
-    /// Makes sure the simulation exists for the current parameters (mobility at `q0`).
-    fn ensure_sim(&mut self, mech: &Mechanism, q0: f64) -> Result<(), CoSimError> {
+    /// Makes sure the simulation exists for the current parameters (mobility at `q0`, the value
+    /// of `what`, which a failure names).
+    fn ensure_sim(&mut self, mech: &Mechanism, q0: f64, what: &str) -> Result<(), CoSimError> {
         if self.sim.is_some() && self.sim_params == self.v.params {
             return Ok(());
         }
         let sim = Simulation::new(mech, &self.v.params, q0)
-            .map_err(|e| fail(format!("cannot build the model: {e}")))?;
+            .map_err(|e| fail(format!("cannot build the model at {what} = {q0} rad: {e}")))?;
         self.sim = Some(sim);
         self.sim_params = self.v.params.clone();
         Ok(())

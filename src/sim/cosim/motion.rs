@@ -3,7 +3,7 @@
 
 use super::{CoSim, CoSimError, fail, no_model, write_step_mean};
 use crate::dynamics::base;
-use crate::sim::{Mechanism, stepping};
+use crate::sim::{Mechanism, Source, stepping};
 
 impl CoSim {
     /// The outputs at the commanded motion and base motion, the start of the first step's
@@ -11,7 +11,7 @@ impl CoSim {
     pub(super) fn start_motion_driven(&mut self, mech: &Mechanism) -> Result<(), CoSimError> {
         let [q, qd, qdd] = self.v.inputs.motion;
         let base = self.base_motion();
-        self.ensure_sim(mech, q)?;
+        self.ensure_sim(mech, q, "angle_in")?;
         let mut out = std::mem::take(&mut self.v.outputs);
         let r = match self.sim.as_mut() {
             Some(sim) => sim.evaluate_moving(q, qd, qdd, &base, &mut out).map(Some),
@@ -51,10 +51,17 @@ impl CoSim {
             .as_ref()
             .map(|s| s.model().drive_range)
             .ok_or_else(|| fail("the model was not built"))?;
-        if !range.contains(qa) {
+        // NOTE: a file mechanism's model range carries the loop closure's continuation margin
+        // beyond the user's [min, max]; the check and the message use the user's range.
+        let range_doc = match mech.source {
+            Source::File { .. } => mech.drive_range_doc.clone(),
+            _ => range.describe(),
+        };
+        let admissible =
+            |q: f64| range.contains(q) && q >= mech.drive_limits.0 && q <= mech.drive_limits.1;
+        if !admissible(qa) {
             return Err(fail(format!(
-                "angle_in = {qa} rad at t = {tc} is outside the admissible range {} of {}",
-                range.describe(),
+                "angle_in = {qa} rad at t = {tc} is outside the admissible range {range_doc} of {}",
                 mech.drive_symbol
             )));
         }
@@ -65,12 +72,11 @@ impl CoSim {
             .unwrap_or(0.0);
         let snap_d = self.v.snap_in.unwrap_or(0.0);
         let (q, qd, qdd) = stepping::carry(qa, qv, qacc, jerk, snap_d, h);
-        if !range.contains(q) {
+        if !admissible(q) {
             return Err(fail(format!(
                 "the commanded motion reaches {} = {q} rad at t = {t_end} (angle_in + speed_in*h \
-                 + accel_in*h^2/2 + jerk*h^3/6), outside the admissible range {}",
+                 + accel_in*h^2/2 + jerk*h^3/6), outside the admissible range {range_doc}",
                 mech.drive_symbol,
-                range.describe()
             )));
         }
         let start = self

@@ -6,17 +6,29 @@ use super::state::PendingMean;
 use super::{CoSim, CoSimError, Note, fail, no_model, write_step_mean};
 use crate::dynamics::base::{self, BaseMotion};
 use crate::dynamics::forward::EventKind;
-use crate::sim::{Mechanism, slot};
+use crate::sim::{DeployedStop, Mechanism, slot};
 
 impl CoSim {
     /// The forward-dynamics state at `(angle_start, speed_start)` and the outputs there. Leaves
     /// the values unchanged on error.
     pub(super) fn start_torque_driven(&mut self, mech: &Mechanism) -> Result<(), CoSimError> {
         let (q0, qd0) = (self.v.angle_start, self.v.speed_start);
-        self.ensure_sim(mech, q0)?;
+        self.ensure_sim(mech, q0, "angle_start")?;
         let cfg = mech
             .forward_config(&self.v.params, &self.v.fwd)
             .map_err(|e| fail(format!("torque-driven settings: {e}")))?;
+        // The start inside the end stops, said with the parameters' names (the engine's check
+        // below knows no names).
+        if !(q0 >= cfg.stops.folded && q0 <= cfg.stops.deployed) {
+            let deployed = match &mech.stops.deployed {
+                DeployedStop::Setting { name, .. } | DeployedStop::Parameter { name } => name,
+            };
+            return Err(fail(format!(
+                "angle_start = {q0} rad is outside the end stops [angle_min, {deployed}] = [{}, {}] \
+                 rad: move angle_start or the stop",
+                cfg.stops.folded, cfg.stops.deployed
+            )));
+        }
         let t0 = self.v.start_time;
         let inputs = self.drive_inputs(t0);
         let mut out = self.v.outputs.clone();
