@@ -126,11 +126,12 @@ pub struct Model {
     pub name: String,
     /// Bodies, by [`BodyId`].
     pub bodies: Vec<Body>,
-    /// Revolute joints, by [`JointId`].
+    /// Joints, by [`JointId`]; their coordinates are numbered joint after joint
+    /// ([`crate::graph::Topology::offsets`]).
     pub joints: Vec<Joint>,
     /// The fixed body (the base).
     pub fixed: BodyId,
-    /// The drive joint; its rate is the generalized speed `q̇`.
+    /// The drive joint; the rate of its first coordinate is the generalized speed `q̇`.
     pub drive: JointId,
     /// Gravity (m/s², world frame).
     pub gravity: Vector3<f64>,
@@ -200,6 +201,33 @@ impl Model {
                 reason: format!("there are only {} joints", joints.len()),
             });
         }
+        if joints[drive.index()].kind.coordinates() != 1 {
+            return Err(BuildError::Parameter {
+                name: "drive",
+                value: drive.0 as f64,
+                reason: format!(
+                    "the drive joint {} is {}: a drive is one coordinate of a revolute, prismatic \
+                     or helical joint",
+                    joints[drive.index()].name,
+                    joints[drive.index()].kind.name()
+                ),
+            });
+        }
+        if let Placer::ClosedForm(_) = placer
+            && let Some(j) = joints
+                .iter()
+                .find(|j| j.kind != crate::graph::JointKind::Revolute)
+        {
+            return Err(BuildError::Parameter {
+                name: "joint",
+                value: 0.0,
+                reason: format!(
+                    "joint {} is {}: a closed-form geometry places revolute joints only",
+                    j.name,
+                    j.kind.name()
+                ),
+            });
+        }
         let topology = Topology::new(&names, &joints, fixed)?;
         Ok(Self {
             name: name.into(),
@@ -244,6 +272,23 @@ impl Model {
         self.joints.len()
     }
 
+    /// Number of joint coordinates: one per revolute, prismatic or helical joint, two per
+    /// cylindrical or universal joint, three per spherical one (SPEC §6).
+    pub fn ncoords(&self) -> usize {
+        self.topology.ncoords()
+    }
+
+    /// The drive's coordinate (the first of the drive joint's).
+    pub fn drive_coord(&self) -> usize {
+        self.topology.offsets[self.drive.index()]
+    }
+
+    /// Whether every joint has one coordinate (revolute, prismatic, helical): coordinate and
+    /// joint indices are then the same.
+    pub fn one_coordinate_joints(&self) -> bool {
+        self.ncoords() == self.njoints()
+    }
+
     /// Finds a body by name.
     pub fn body_id(&self, name: &str) -> Option<BodyId> {
         self.bodies
@@ -260,16 +305,17 @@ impl Model {
             .map(|k| JointId(k as u32))
     }
 
-    /// The Grübler–Kutzbach mobility `6(n − g − 1) + Σ f` for n bodies and g revolute joints.
+    /// The Grübler–Kutzbach mobility `6(n − g − 1) + Σ f_i` for n bodies and g joints of
+    /// freedoms `f_i` (each kind's number of coordinates).
     pub fn gruebler_kutzbach(&self) -> i64 {
         let n = self.nbodies() as i64;
         let g = self.njoints() as i64;
-        6 * (n - g - 1) + g
+        6 * (n - g - 1) + self.ncoords() as i64
     }
 }
 
-/// The configuration-dependent workspace of a [`Model`]. Every vector is indexed by body or
-/// joint index. Quantities "per unit drive rate" are the columns of the 1-DOF Jacobians: the
+/// The configuration-dependent workspace of a [`Model`]. Every vector is indexed by body, joint
+/// or joint coordinate ([`Model::ncoords`]; for revolute joints alone the same as the joint). Quantities "per unit drive rate" are the columns of the 1-DOF Jacobians: the
 /// actual value is that times `q̇` (velocities) or `q̇²` (velocity-product terms).
 #[derive(Clone, Debug, Default)]
 pub struct Data {
@@ -277,11 +323,13 @@ pub struct Data {
     pub q: f64,
     /// Body poses and joint axes, world frame.
     pub placement: Placement,
-    /// Unit twist `(s; r × s)` of every joint, world frame about the origin.
+    /// Unit twist of every joint coordinate (`(s; r × s)` for a revolute joint; SPEC §6's for
+    /// the other kinds, carried to the current configuration), world frame about the origin.
     pub screws: Vec<Twist>,
     /// Spatial inertia of every body, world frame about the origin.
     pub inertias: Vec<SpatialInertia>,
-    /// Joint rates per unit drive rate, `u_j = q̇_j / q̇`.
+    /// Joint coordinate rates per unit drive rate, `u_j = q̇_j / q̇` (for a spherical joint the
+    /// components of its relative angular velocity along its first body's axes).
     pub rate_ratios: Vec<f64>,
     /// Joint accelerations per unit drive rate squared at zero drive acceleration, `w_j`, so that
     /// `q̈_j = u_j q̈ + w_j q̇²`.
@@ -310,9 +358,9 @@ impl Data {
         self.work.kind()
     }
 
-    /// For a model placed by loop closure, every joint's angle (rad) from the described
-    /// configuration at the last placement (the drive's is `q − drive_angle`); empty for a
-    /// closed-form model.
+    /// For a model placed by loop closure, every joint coordinate (rad or m) from the described
+    /// configuration at the last placement (the drive's is `q − drive_angle`; a spherical
+    /// joint's three are its rotation vector, rad); empty for a closed-form model.
     pub fn joint_angles(&self) -> &[f64] {
         self.closure.theta()
     }
@@ -328,6 +376,7 @@ impl Data {
     pub fn with_solver(model: &Model, solver: crate::kinematics::Solver) -> Self {
         let nb = model.nbodies();
         let nj = model.njoints();
+        let nc = model.ncoords();
         let work = crate::kinematics::Workspace::new(model, solver);
         let closure = crate::kinematics::closure::Work::new(model, &work);
         Self {
@@ -336,7 +385,7 @@ impl Data {
                 poses: vec![Isometry3::identity(); nb],
                 joints: vec![JointPlacement::default(); nj],
             },
-            screws: vec![Twist::zero(); nj],
+            screws: vec![Twist::zero(); nc],
             inertias: vec![
                 SpatialInertia {
                     mass: 0.0,
@@ -345,8 +394,8 @@ impl Data {
                 };
                 nb
             ],
-            rate_ratios: vec![0.0; nj],
-            accel_bias: vec![0.0; nj],
+            rate_ratios: vec![0.0; nc],
+            accel_bias: vec![0.0; nc],
             jacobians: vec![Twist::zero(); nb],
             kappa: vec![Twist::zero(); nb],
             closure_residual: 0.0,

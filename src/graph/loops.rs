@@ -20,13 +20,18 @@ pub struct TreeEdge {
 }
 
 /// One independent loop: the cut joint that closes it and the signed joints around it.
-/// The loop equation is `Σ sign_j · rate_j · $_j = 0` (paper 2, Eqs. 14–18).
+/// The loop equation is `Σ sign_j · Σ_k rate_jk · $_jk = 0` over the joints' coordinates `k`
+/// (paper 2, Eqs. 14–18; one screw per coordinate, SPEC §6).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Loop {
     /// The joint left out of the tree.
     pub cut: JointId,
     /// Joints of the loop with their signs (the cut joint included, with sign −1).
     pub joints: Vec<(JointId, f64)>,
+    /// The coordinates of those joints (indices into [`Topology::offsets`]' numbering), each
+    /// with its joint's sign, in the order of `joints`: the columns of the loop's block row of
+    /// the screw constraint matrix. For revolute joints alone, coordinate = joint index.
+    pub coords: Vec<(usize, f64)>,
 }
 
 /// Errors in a mechanism's graph.
@@ -62,9 +67,27 @@ pub struct Topology {
     pub edges: Vec<Option<TreeEdge>>,
     /// Independent loops, one per cut joint.
     pub loops: Vec<Loop>,
+    /// Joint `j`'s coordinates are `offsets[j]..offsets[j + 1]` (length joints + 1; the last is
+    /// the number of coordinates).
+    pub offsets: Vec<usize>,
 }
 
 impl Topology {
+    /// Number of joint coordinates (the columns of the screw constraint matrix).
+    pub fn ncoords(&self) -> usize {
+        self.offsets.last().copied().unwrap_or(0)
+    }
+
+    /// The coordinates of joint `j`.
+    pub fn coords_of(&self, j: JointId) -> std::ops::Range<usize> {
+        self.offsets[j.index()]..self.offsets[j.index() + 1]
+    }
+
+    /// The joint that coordinate `c` belongs to.
+    pub fn joint_of_coord(&self, c: usize) -> JointId {
+        JointId((self.offsets.partition_point(|&o| o <= c).saturating_sub(1)) as u32)
+    }
+
     /// Builds the spanning tree by breadth-first search from `root` (joints tried in arena order)
     /// and one loop per cut joint.
     pub fn new(body_names: &[String], joints: &[Joint], root: BodyId) -> Result<Self, GraphError> {
@@ -82,6 +105,11 @@ impl Topology {
             if j.parent == j.child {
                 return Err(GraphError::SelfLoop(j.name.clone()));
             }
+        }
+        let mut offsets = Vec::with_capacity(joints.len() + 1);
+        offsets.push(0);
+        for j in joints {
+            offsets.push(offsets.last().copied().unwrap_or(0) + j.kind.coordinates());
         }
         let mut adjacency: Vec<Vec<(JointId, BodyId, f64)>> = vec![Vec::new(); nb];
         for (k, j) in joints.iter().enumerate() {
@@ -145,9 +173,16 @@ impl Topology {
             add(JointId(k as u32), -1.0);
             terms.retain(|t| t.1 != 0.0);
             terms.sort_by_key(|t| t.0);
+            let coords = terms
+                .iter()
+                .flat_map(|&(jid, s)| {
+                    (offsets[jid.index()]..offsets[jid.index() + 1]).map(move |c| (c, s))
+                })
+                .collect();
             loops.push(Loop {
                 cut: JointId(k as u32),
                 joints: terms,
+                coords,
             });
         }
         Ok(Self {
@@ -155,6 +190,7 @@ impl Topology {
             order,
             edges,
             loops,
+            offsets,
         })
     }
 }

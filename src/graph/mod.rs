@@ -1,4 +1,5 @@
-//! The mechanism graph: bodies joined by revolute joints, its spanning tree and independent loops.
+//! The mechanism graph: bodies joined by joints of any kind (one screw per coordinate), its
+//! spanning tree and independent loops.
 //!
 //! Bodies and joints live in arenas (`Vec`) and are named by typed handles [`BodyId`] and
 //! [`JointId`]. [`Topology::new`] grows a spanning tree from the fixed body by breadth-first
@@ -10,5 +11,5 @@ mod joint;
 mod loops;
 
 pub use body::{Body, BodyId};
-pub use joint::{Joint, JointId};
+pub use joint::{Joint, JointId, JointKind};
 pub use loops::{GraphError, Loop, LoopId, Topology, TreeEdge};

@@ -67,12 +67,14 @@
 //! [`MIN_STEP_FRACTION`] and [`MAX_STEP_FRACTION`] of the drive range, at most
 //! [`MAX_SEARCHES`] singularity searches of [`SEARCH_ITERATIONS`] evaluations each.
 
+use super::joints::{self, JointGeometry, rotation_vector, vec3};
 use super::{KinematicsError, Workspace as Solver, set_inertias, solve_rates};
+use crate::graph::JointKind;
 use crate::model::{
     AnchorRef, Anchors, ClosureError, Data, JointPlacement, LoopClosure, Model, Stop,
 };
 use crate::screw::Twist;
-use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 /// Largest closure residual accepted (rad and m): each cut joint's rotation mismatch and the
 /// mismatch of its point carried by its two bodies (SPEC §5).
@@ -144,11 +146,11 @@ const NONE: usize = usize::MAX;
 /// The loop-closure workspace of a [`Data`] (empty for a closed-form model).
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Work {
-    /// Joint angles of the current iterate.
+    /// Joint coordinates of the current iterate (a spherical joint's: its rotation vector).
     theta: Vec<f64>,
     /// The predictor.
     pred: Vec<f64>,
-    /// Newton's step, per joint.
+    /// Newton's step, per coordinate (a spherical joint's: a rotation vector to compose).
     delta: Vec<f64>,
     /// `D_b` per body.
     disp: Vec<Isometry3<f64>>,
@@ -168,7 +170,7 @@ impl Work {
         if model.loop_closure().is_none() {
             return Self::default();
         }
-        let (nb, nj) = (model.nbodies(), model.njoints());
+        let (nb, nj, nc) = (model.nbodies(), model.njoints(), model.ncoords());
         let loops = &model.topology.loops;
         let mut loop_of_joint = vec![NONE; nj];
         let mut loop_of_cut = vec![NONE; nj];
@@ -195,9 +197,9 @@ impl Work {
             Solver::Dense(_) => Vec::new(),
         };
         Self {
-            theta: vec![0.0; nj],
-            pred: vec![0.0; nj],
-            delta: vec![0.0; nj],
+            theta: vec![0.0; nc],
+            pred: vec![0.0; nc],
+            delta: vec![0.0; nc],
             disp: vec![Isometry3::identity(); nb],
             resid: vec![[0.0; 6]; loops.len()],
             loop_of_joint,
@@ -212,30 +214,18 @@ impl Work {
     }
 }
 
-/// `exp([S] angle)` for the unit screw of a revolute joint with axis `axis` through `point`.
-fn revolute_exp(axis: &Unit<Vector3<f64>>, point: &Point3<f64>, angle: f64) -> Isometry3<f64> {
-    let rot = UnitQuaternion::from_axis_angle(axis, angle);
-    let t = point.coords - rot * point.coords;
-    Isometry3::from_parts(Translation3::from(t), rot)
-}
-
-/// The rotation vector (rad) of a unit quaternion, angle in [0, π].
-fn rotation_vector(q: &UnitQuaternion<f64>) -> Vector3<f64> {
-    let (w, v) = if q.w < 0.0 {
-        (-q.w, -q.imag())
-    } else {
-        (q.w, q.imag())
-    };
-    let n = v.norm();
-    if n > 0.0 {
-        v * (2.0 * n.atan2(w) / n)
-    } else {
-        v * 2.0
+/// Joint `k`'s described geometry.
+fn geometry<'a>(model: &Model, lc: &'a LoopClosure, k: usize) -> JointGeometry<'a> {
+    JointGeometry {
+        kind: model.joints[k].kind,
+        axis: &lc.axes[k],
+        axis2: &lc.axes2[k],
+        point: &lc.points[k],
     }
 }
 
-/// Places every body (`D_b`) and joint for the joint angles in `work.theta`, sets the joint
-/// twists and every loop's residual; returns the largest residual and its loop.
+/// Places every body (`D_b`) and joint for the joint coordinates in `work.theta`, sets the
+/// joint twists and every loop's residual; returns the largest residual and its loop.
 fn place_joints(
     model: &Model,
     lc: &LoopClosure,
@@ -248,7 +238,8 @@ fn place_joints(
     for &b in topo.order.iter().skip(1) {
         if let Some(e) = topo.edges[b.index()] {
             let j = e.joint.index();
-            let x = revolute_exp(&lc.axes[j], &lc.points[j], e.sign * work.theta[j]);
+            let theta = &work.theta[topo.coords_of(e.joint)];
+            let x = joints::displacement(geometry(model, lc, j), theta, e.sign);
             let mut d = work.disp[e.parent.index()] * x;
             d.rotation = UnitQuaternion::new_normalize(d.rotation.into_inner());
             work.disp[b.index()] = d;
@@ -256,10 +247,14 @@ fn place_joints(
     }
     for (k, joint) in model.joints.iter().enumerate() {
         let d = &work.disp[joint.parent.index()];
-        let axis = Unit::new_unchecked(d.rotation * lc.axes[k].into_inner());
-        let point = d * lc.points[k];
+        let cs = topo.offsets[k]..topo.offsets[k + 1];
+        let (axis, point) = joints::screws(
+            geometry(model, lc, k),
+            d,
+            &work.theta[cs.clone()],
+            &mut screws[cs],
+        );
         joints[k] = JointPlacement { axis, point };
-        screws[k] = Twist::revolute(&axis, &point);
     }
     let mut worst = 0.0f64;
     let mut worst_loop = 0;
@@ -268,10 +263,24 @@ fn place_joints(
         let joint = &model.joints[c];
         let dp = &work.disp[joint.parent.index()];
         let dc = &work.disp[joint.child.index()];
-        let qx = UnitQuaternion::from_axis_angle(&lc.axes[c], work.theta[c]);
-        let phi = rotation_vector(&(dp.rotation * qx * dc.rotation.inverse()));
         let pc = dc * lc.points[c];
-        let dpos = dp * lc.points[c] - pc;
+        let (phi, dpos) = if joint.kind == JointKind::Revolute {
+            // NOTE: a revolute joint's point is on its axis, which its motion does not move:
+            // the residual as it was before the other kinds (bit for bit).
+            let th = work.theta[topo.offsets[c]];
+            let qx = UnitQuaternion::from_axis_angle(&lc.axes[c], th);
+            let phi = rotation_vector(&(dp.rotation * qx * dc.rotation.inverse()));
+            (phi, dp * lc.points[c] - pc)
+        } else {
+            let x = joints::displacement(
+                geometry(model, lc, c),
+                &work.theta[topo.coords_of(lp.cut)],
+                1.0,
+            );
+            let m = dp * x;
+            let phi = rotation_vector(&(m.rotation * dc.rotation.inverse()));
+            (phi, m * lc.points[c] - pc)
+        };
         let v = dpos - phi.cross(&pc.coords);
         work.resid[l] = [phi.x, phi.y, phi.z, v.x, v.y, v.z];
         let r = phi.iter().chain(dpos.iter()).fold(0.0f64, |m, x| {
@@ -326,7 +335,7 @@ impl Rank {
 
     /// Full rank for `model`, but ill-conditioned.
     fn ill(model: &Model, condition: f64) -> Self {
-        let needed = model.njoints().saturating_sub(1);
+        let needed = model.ncoords().saturating_sub(1);
         Self {
             rank: needed,
             needed,
@@ -349,7 +358,8 @@ fn singular(
         needed,
         condition,
     } = found;
-    let joint = solver.weakest_joint().unwrap_or(model.drive.index());
+    let coord = solver.weakest_joint().unwrap_or(model.drive_coord());
+    let joint = model.topology.joint_of_coord(coord).index();
     let cut = match work.loop_of_joint.get(joint) {
         Some(&l) if l != NONE => cut_name(model, l),
         _ => "(none: the joint is in no loop)".to_string(),
@@ -412,6 +422,52 @@ impl Predictor<'_> {
         }
     }
 
+    /// The predicted rotation vector of the spherical joint whose coordinates start at `c`, at
+    /// `q`: the same three predictors in the chart re-based at the anchor they start from
+    /// ([`joints`] module docs).
+    fn rotation_at(&self, c: usize, q: f64) -> Vector3<f64> {
+        match *self {
+            Predictor::Taylor(a) => {
+                let dq = q - a.q;
+                let (u, w) = (vec3(a.rate, c), vec3(a.accel, c));
+                joints::compose(&(u * dq + w * (0.5 * dq * dq)), &vec3(a.theta, c))
+            }
+            Predictor::Extrapolate(p, a) => {
+                let dq = q - a.q;
+                let (u, w) = (vec3(a.rate, c), vec3(a.accel, c));
+                // δ''' = ω'' − ½ ω × ω' at δ = 0 (the chart's third derivative).
+                let jerk = (w - vec3(p.accel, c)) / (a.q - p.q) - u.cross(&w) * 0.5;
+                let d = (u + (w * 0.5 + jerk * (dq / 6.0)) * dq) * dq;
+                joints::compose(&d, &vec3(a.theta, c))
+            }
+            Predictor::Hermite(a, b) => {
+                let phi_a = vec3(a.theta, c);
+                let (db, db1, db2) = joints::rebase(
+                    &phi_a,
+                    &vec3(b.theta, c),
+                    &vec3(b.rate, c),
+                    &vec3(b.accel, c),
+                );
+                let (ua, wa) = (vec3(a.rate, c), vec3(a.accel, c));
+                let h = b.q - a.q;
+                let s = (q - a.q) / h;
+                let (s2, s3) = (s * s, s * s * s);
+                let (s4, s5) = (s3 * s, s3 * s2);
+                let h1 = s - 6.0 * s3 + 8.0 * s4 - 3.0 * s5;
+                let h2 = 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5;
+                let h3 = 10.0 * s3 - 15.0 * s4 + 6.0 * s5;
+                let h4 = -4.0 * s3 + 7.0 * s4 - 3.0 * s5;
+                let h5 = 0.5 * s3 - s4 + 0.5 * s5;
+                let d = ua * (h1 * h)
+                    + wa * (h2 * h * h)
+                    + db * h3
+                    + db1 * (h4 * h)
+                    + db2 * (h5 * h * h);
+                joints::compose(&d, &phi_a)
+            }
+        }
+    }
+
     fn nearest(&self, q: f64) -> AnchorRef<'_> {
         match *self {
             Predictor::Taylor(a) | Predictor::Extrapolate(_, a) => a,
@@ -454,18 +510,29 @@ fn newton_capped(
         closure: cw,
         ..
     } = data;
-    let drive = model.drive.index();
+    let drive = model.drive_coord();
     let near = pred.nearest(q);
     let mut step = 0.0f64;
-    for j in 0..model.njoints() {
-        let p = if j == drive {
-            q - lc.drive_angle
-        } else {
-            pred.at(j, q)
-        };
-        cw.pred[j] = p;
-        cw.theta[j] = p;
-        step = step.max((p - near.theta[j]).abs());
+    let offsets = &model.topology.offsets;
+    for (k, joint) in model.joints.iter().enumerate() {
+        let c0 = offsets[k];
+        if joint.kind == JointKind::Spherical {
+            let r = pred.rotation_at(c0, q);
+            cw.pred[c0..c0 + 3].copy_from_slice(r.as_slice());
+            cw.theta[c0..c0 + 3].copy_from_slice(r.as_slice());
+            step = step.max(joints::distance(&r, &vec3(near.theta, c0)));
+            continue;
+        }
+        for j in c0..offsets[k + 1] {
+            let p = if j == drive {
+                q - lc.drive_angle
+            } else {
+                pred.at(j, q)
+            };
+            cw.pred[j] = p;
+            cw.theta[j] = p;
+            step = step.max((p - near.theta[j]).abs());
+        }
     }
     let allowed = BRANCH_RATIO * step + BRANCH_FLOOR;
     let inv_len = 1.0 / model.length_scale;
@@ -565,9 +632,18 @@ fn newton_capped(
             ));
         }
         correction = 0.0;
-        for j in 0..model.njoints() {
-            cw.theta[j] += cw.delta[j];
-            correction = correction.max((cw.theta[j] - cw.pred[j]).abs());
+        for (k, joint) in model.joints.iter().enumerate() {
+            let c0 = offsets[k];
+            if joint.kind == JointKind::Spherical {
+                let phi = joints::compose(&vec3(&cw.delta, c0), &vec3(&cw.theta, c0));
+                cw.theta[c0..c0 + 3].copy_from_slice(phi.as_slice());
+                correction = correction.max(joints::distance(&phi, &vec3(&cw.pred, c0)));
+                continue;
+            }
+            for j in c0..offsets[k + 1] {
+                cw.theta[j] += cw.delta[j];
+                correction = correction.max((cw.theta[j] - cw.pred[j]).abs());
+            }
         }
         if !correction.is_finite() {
             return Err(ClosureError::NoConvergence {
@@ -644,7 +720,7 @@ pub const CONSTANT_RATE_ACCEL_TOLERANCE: f64 = 1e-8;
 /// the rates (and checks their residual there at every evaluation).
 pub fn constant_rates(model: &Model) -> Option<Vec<f64>> {
     let lc = model.loop_closure()?;
-    let (nj, anchors) = (model.njoints(), &lc.anchors);
+    let (nj, anchors) = (model.ncoords(), &lc.anchors);
     if anchors.q.len() < 2 {
         return None;
     }
@@ -691,7 +767,7 @@ pub(crate) fn place(
             .into());
         }
     }
-    let nj = model.njoints();
+    let nj = model.ncoords();
     let anchors = &lc.anchors;
     let above = anchors.q.partition_point(|&a| a < q);
     let pred = if above == 0 {
@@ -716,7 +792,7 @@ pub(crate) fn update(
 ) -> Result<(), KinematicsError> {
     let k = place(model, lc, data, q)?;
     solve_rates(model, data).map_err(|e| rates_error(model, data, q, e))?;
-    check_rates(model, data, lc.anchors.get(k, model.njoints()).rate, q)?;
+    check_rates(model, data, lc.anchors.get(k, model.ncoords()).rate, q)?;
     Ok(())
 }
 
@@ -991,7 +1067,7 @@ pub(crate) fn follow(model: &mut Model) {
     let Some(base) = model.loop_closure().cloned() else {
         return;
     };
-    let nj = model.njoints();
+    let nj = model.ncoords();
     let q0 = base.drive_angle;
     let mut data = Data::new(model);
     let zero = Owned {
@@ -1053,7 +1129,7 @@ mod tests {
     use crate::graph::{BodyId, JointId};
     use crate::mechanisms::assembly::{self, Assembly, AssemblyBody, AssemblyJoint};
     use crate::model::Placer;
-    use nalgebra::Matrix3;
+    use nalgebra::{Matrix3, Point3};
 
     /// A planar four-bar (ground pivots (0, 0) and (1, 0), crank 0.3, coupler 1, rocker 0.8)
     /// driven at its rocker, assembled at rocker angle 1.9 rad.
@@ -1078,6 +1154,8 @@ mod tests {
             child: BodyId(ch),
             point: Point3::from(at),
             axis: Vector3::z_axis(),
+            kind: crate::graph::JointKind::Revolute,
+            axis2: None,
         };
         assembly::build(&Assembly {
             name: "FourBar".into(),

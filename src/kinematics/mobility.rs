@@ -19,7 +19,7 @@ pub struct MobilityReport {
     pub q: f64,
     /// Bodies, the fixed one included.
     pub bodies: usize,
-    /// Revolute joints.
+    /// Joints (of any kind).
     pub joints: usize,
     /// Independent loops (`joints − bodies + 1`).
     pub loops: usize,
@@ -27,7 +27,7 @@ pub struct MobilityReport {
     pub rows: usize,
     /// Numerical rank of the constraint matrix.
     pub rank: usize,
-    /// Instantaneous mobility `joints − rank`.
+    /// Instantaneous mobility `coordinates − rank` (one coordinate per revolute joint).
     pub dof: usize,
     /// Redundant (over-) constraints `rows − rank`.
     pub redundant: usize,
@@ -76,17 +76,14 @@ pub fn mobility_at_with(
     q: f64,
     method: RankMethod,
 ) -> Result<MobilityReport, KinematicsError> {
-    let mut placement = crate::model::Placement::default();
-    super::place(model, q, &mut placement)?;
-    let screws: Vec<Twist> = placement
-        .joints
-        .iter()
-        .map(|jp| Twist::revolute(&jp.axis, &jp.point))
-        .collect();
-    let cols = model.njoints();
+    // One column per joint coordinate (SPEC §6); the sparse QR's columns are joints, so a
+    // model with multi-coordinate joints takes the SVD.
+    let screws: Vec<Twist> = super::screws_at(model, q)?;
+    let cols = model.ncoords();
     let rows = 6 * model.topology.loops.len();
     let method = match method {
         RankMethod::Auto if cols <= AUTO_SVD_MAX_JOINTS => RankMethod::Svd,
+        _ if !model.one_coordinate_joints() => RankMethod::Svd,
         RankMethod::Auto => RankMethod::SparseQr,
         m => m,
     };
@@ -118,7 +115,7 @@ pub fn mobility_at_with(
         name: model.name.clone(),
         q,
         bodies: model.nbodies(),
-        joints: cols,
+        joints: model.njoints(),
         loops,
         rows,
         rank,

@@ -17,6 +17,7 @@
 
 pub mod closure;
 mod constraints;
+mod joints;
 mod mobility;
 mod solve;
 pub mod sparse;
@@ -62,11 +63,14 @@ impl Default for Workspace {
 
 impl Workspace {
     pub(crate) fn new(model: &Model, solver: Solver) -> Self {
-        let dense = match solver {
-            Solver::Auto => model.njoints() <= AUTO_DENSE_MAX_JOINTS,
-            Solver::DenseQr => true,
-            Solver::SparseQr => false,
-        };
+        // NOTE: the sparse solver's columns are joints: a model with multi-coordinate joints
+        // (cylindrical, universal, spherical) is solved densely.
+        let dense = !model.one_coordinate_joints()
+            || match solver {
+                Solver::Auto => model.njoints() <= AUTO_DENSE_MAX_JOINTS,
+                Solver::DenseQr => true,
+                Solver::SparseQr => false,
+            };
         if dense {
             Workspace::Dense(solve::Workspace::new(model))
         } else {
@@ -259,6 +263,27 @@ pub fn place(model: &Model, q: f64, out: &mut Placement) -> Result<(), Kinematic
     }
 }
 
+/// Every joint coordinate's unit twist at drive angle `q` (rad), world frame: the columns of the
+/// screw constraint matrix there ([`constraint_matrix`]). Fails as [`place`] does.
+pub fn screws_at(model: &Model, q: f64) -> Result<Vec<Twist>, KinematicsError> {
+    match model.placer() {
+        Placer::ClosedForm(_) => {
+            let mut placement = Placement::default();
+            place(model, q, &mut placement)?;
+            Ok(placement
+                .joints
+                .iter()
+                .map(|jp| Twist::revolute(&jp.axis, &jp.point))
+                .collect())
+        }
+        Placer::Closure(lc) => {
+            let mut data = Data::new(model);
+            closure::place(model, lc, &mut data, q)?;
+            Ok(data.screws)
+        }
+    }
+}
+
 /// Places the mechanism at `q` and sets the joint twists and inertias, with every rate field
 /// zero: the state of a mechanism locked at rest at `q` (the double hoop's θ = φ). No range check
 /// for a closed form.
@@ -335,9 +360,14 @@ fn solve_rates(model: &Model, data: &mut Data) -> Result<(), KinematicsError> {
             for &b in topo.order.iter().skip(1) {
                 if let Some(e) = topo.edges[b.index()] {
                     let j = e.joint.index();
-                    let bracket = jacobians[e.parent.index()].cross(&screws[j]);
-                    kappa[b.index()] =
-                        kappa[e.parent.index()] + bracket * (e.sign * rate_ratios[j]);
+                    kappa[b.index()] = if model.joints[j].kind.coordinates() == 1 {
+                        let c = topo.offsets[j];
+                        let bracket = jacobians[e.parent.index()].cross(&screws[c]);
+                        kappa[e.parent.index()] + bracket * (e.sign * rate_ratios[c])
+                    } else {
+                        kappa[e.parent.index()]
+                            + joint_bracket(model, j, screws, rate_ratios, jacobians) * e.sign
+                    };
                 }
             }
             // Loop acceleration equations: A w = −(β_child − β_parent − u_c [J_parent, $_c]).
@@ -415,11 +445,45 @@ fn tree_kappa(
     for &b in topo.order.iter().skip(1) {
         if let Some(e) = topo.edges[b.index()] {
             let j = e.joint.index();
-            let bracket = jacobians[e.parent.index()].cross(&screws[j]);
-            kappa[b.index()] = kappa[e.parent.index()]
-                + (bracket * rate_ratios[j] + screws[j] * accel_bias[j]) * e.sign;
+            let step = if model.joints[j].kind.coordinates() == 1 {
+                let c = topo.offsets[j];
+                let bracket = jacobians[e.parent.index()].cross(&screws[c]);
+                bracket * rate_ratios[c] + screws[c] * accel_bias[c]
+            } else {
+                let mut sum = joint_bracket(model, j, screws, rate_ratios, jacobians);
+                for c in topo.coords_of(e.joint) {
+                    sum += screws[c] * accel_bias[c];
+                }
+                sum
+            };
+            kappa[b.index()] = kappa[e.parent.index()] + step * e.sign;
         }
     }
+}
+
+/// The velocity-product part of the derivative of joint `j`'s relative twist per unit drive
+/// rate squared: `Σ_k u_k [V_k, $_k]` over its coordinates, where `V_k` is the twist of the frame
+/// that carries screw `k`: the first body's plus the coordinates before `k` for the serial
+/// kinds (the brackets within one joint), the first body's alone for a spherical joint's
+/// quasi-velocities ([`joints`] module docs; paper 2, Eq. 49).
+pub(crate) fn joint_bracket(
+    model: &Model,
+    j: usize,
+    screws: &[Twist],
+    rates: &[f64],
+    jacobians: &[Twist],
+) -> Twist {
+    let joint = &model.joints[j];
+    let serial = joint.kind != crate::graph::JointKind::Spherical;
+    let mut carrier = jacobians[joint.parent.index()];
+    let mut sum = Twist::zero();
+    for c in model.topology.coords_of(crate::graph::JointId(j as u32)) {
+        sum += carrier.cross(&screws[c]) * rates[c];
+        if serial {
+            carrier += screws[c] * rates[c];
+        }
+    }
+    sum
 }
 
 /// As [`update`], for a closed-form mechanism whose joint rates are constant multiples of the
@@ -437,7 +501,7 @@ pub fn update_with_constant_rates(
     q: f64,
     ratios: &[f64],
 ) -> Result<(), KinematicsError> {
-    if ratios.len() != model.njoints() {
+    if ratios.len() != model.ncoords() {
         return update(model, data, q);
     }
     match model.placer() {
@@ -479,8 +543,12 @@ fn tree_jacobians(model: &Model, screws: &[Twist], rates: &[f64], jacobians: &mu
     jacobians[topo.root.index()] = Twist::zero();
     for &b in topo.order.iter().skip(1) {
         if let Some(e) = topo.edges[b.index()] {
-            let j = e.joint.index();
-            jacobians[b.index()] = jacobians[e.parent.index()] + screws[j] * (e.sign * rates[j]);
+            let cs = topo.coords_of(e.joint);
+            let mut jb = jacobians[e.parent.index()];
+            for c in cs {
+                jb += screws[c] * (e.sign * rates[c]);
+            }
+            jacobians[b.index()] = jb;
         }
     }
 }

@@ -2,8 +2,8 @@
 //!
 //! The reduced constraint matrix `A_r` (the drive's column removed, linear rows divided by the
 //! model's length scale) is factored once per configuration by Householder QR with column
-//! pivoting, in a preallocated workspace; its rank must be `joints − 1` for the rates to be
-//! unique. Both right-hand sides (velocity and acceleration) reuse the factorization.
+//! pivoting, in a preallocated workspace; its rank must be `coordinates − 1` for the rates to
+//! be unique (one column per joint coordinate, SPEC §6). Both right-hand sides (velocity and acceleration) reuse the factorization.
 
 use crate::model::Model;
 use crate::screw::Twist;
@@ -37,7 +37,7 @@ pub struct Workspace {
     rdiag: Vec<f64>,
     /// Column permutation: factored column k is unknown `perm[k]`.
     perm: Vec<usize>,
-    /// Unknown k is joint `unknown_joint[k]` (all joints but the drive).
+    /// Unknown k is joint coordinate `unknown_joint[k]` (all coordinates but the drive's).
     unknown_joint: Vec<usize>,
     /// Right-hand side, length `rows`.
     rhs: Vec<f64>,
@@ -52,8 +52,8 @@ impl Workspace {
     /// A workspace sized for `model`.
     pub fn new(model: &Model) -> Self {
         let rows = 6 * model.topology.loops.len();
-        let cols = model.njoints().saturating_sub(1);
-        let drive = model.drive.index();
+        let cols = model.ncoords().saturating_sub(1);
+        let drive = model.drive_coord();
         Self {
             rows,
             cols,
@@ -61,7 +61,7 @@ impl Workspace {
             tau: vec![0.0; cols],
             rdiag: vec![0.0; cols],
             perm: (0..cols).collect(),
-            unknown_joint: (0..model.njoints()).filter(|&j| j != drive).collect(),
+            unknown_joint: (0..model.ncoords()).filter(|&j| j != drive).collect(),
             rhs: vec![0.0; rows],
             norms: vec![0.0; cols],
             weak: 0,
@@ -69,7 +69,7 @@ impl Workspace {
     }
 
     fn column_of_joint(&self, model: &Model, j: usize) -> Option<usize> {
-        let d = model.drive.index();
+        let d = model.drive_coord();
         match j.cmp(&d) {
             std::cmp::Ordering::Less => Some(j),
             std::cmp::Ordering::Equal => None,
@@ -83,9 +83,9 @@ impl Workspace {
         let inv_len = 1.0 / model.length_scale;
         self.a.fill(0.0);
         for (l, lp) in model.topology.loops.iter().enumerate() {
-            for &(jid, sign) in &lp.joints {
-                if let Some(c) = self.column_of_joint(model, jid.index()) {
-                    let s = screws[jid.index()].as_vector();
+            for &(jc, sign) in &lp.coords {
+                if let Some(c) = self.column_of_joint(model, jc) {
+                    let s = screws[jc].as_vector();
                     let col = &mut self.a[c * m + 6 * l..c * m + 6 * l + 6];
                     for r in 0..6 {
                         let scale = if r < 3 { 1.0 } else { inv_len };
@@ -190,11 +190,11 @@ impl Workspace {
     pub fn rhs_drive_column(&mut self, model: &Model, screws: &[Twist]) {
         self.rhs.fill(0.0);
         let inv_len = 1.0 / model.length_scale;
-        let d = model.drive;
+        let d = model.drive_coord();
         for (l, lp) in model.topology.loops.iter().enumerate() {
-            for &(jid, sign) in &lp.joints {
-                if jid == d {
-                    let s = screws[jid.index()].as_vector();
+            for &(jc, sign) in &lp.coords {
+                if jc == d {
+                    let s = screws[jc].as_vector();
                     for r in 0..6 {
                         let scale = if r < 3 { 1.0 } else { inv_len };
                         self.rhs[6 * l + r] = -sign * s[r] * scale;
@@ -218,8 +218,12 @@ impl Workspace {
         for (l, lp) in model.topology.loops.iter().enumerate() {
             let joint = &model.joints[lp.cut.index()];
             let (pa, ch) = (joint.parent.index(), joint.child.index());
-            let c = lp.cut.index();
-            let bracket = jacobians[pa].cross(&screws[c]) * rates[c];
+            let bracket = if joint.kind.coordinates() == 1 {
+                let c = model.topology.offsets[lp.cut.index()];
+                jacobians[pa].cross(&screws[c]) * rates[c]
+            } else {
+                super::joint_bracket(model, lp.cut.index(), screws, rates, jacobians)
+            };
             let b = beta[ch] - beta[pa] - bracket;
             let bv = b.as_vector();
             for r in 0..6 {
@@ -235,7 +239,7 @@ impl Workspace {
         let (m, n) = (self.rows, self.cols);
         if m == 0 {
             // No loops: `factor` succeeded only without unknowns.
-            out[model.drive.index()] = drive_value;
+            out[model.drive_coord()] = drive_value;
             return;
         }
         // y = Qᵀ rhs.
@@ -266,7 +270,7 @@ impl Workspace {
         for k in 0..n {
             out[self.unknown_joint[self.perm[k]]] = self.rhs[k];
         }
-        out[model.drive.index()] = drive_value;
+        out[model.drive_coord()] = drive_value;
     }
 
     /// Largest absolute entry of the scaled loop equations `A q̇` for the per-joint rates `rates`.
@@ -282,8 +286,8 @@ pub(crate) fn loop_residual(model: &Model, screws: &[Twist], rates: &[f64]) -> f
     let mut worst = 0.0f64;
     for lp in &model.topology.loops {
         let mut sum = Twist::zero();
-        for &(jid, sign) in &lp.joints {
-            sum += screws[jid.index()] * (sign * rates[jid.index()]);
+        for &(jc, sign) in &lp.coords {
+            sum += screws[jc] * (sign * rates[jc]);
         }
         let v = sum.as_vector();
         for r in 0..6 {

@@ -1,5 +1,5 @@
-//! A mechanism described **assembled at one drive angle** (SPEC §5): bodies with their mass
-//! properties and revolute joints with their axes, all in the world frame of that one
+//! A mechanism described **assembled at one drive angle** (SPEC §5, §6): bodies with their mass
+//! properties and joints of any kind with their axes, all in the world frame of that one
 //! configuration. This is the engine's side of a mechanism file (`crate::mechanisms::file`
 //! reads one into an [`Assembly`]) and what `screwfmu describe` writes a built-in mechanism as
 //! ([`Assembly::from_model`]).
@@ -9,15 +9,16 @@
 //! - Every body's frame in the described configuration has its origin at the body's centre of
 //!   mass and the world's axes; `inertia` is about the centre of mass, world axes, with the tensor
 //!   elements' own signs (a 3×3 symmetric positive semi-definite matrix).
-//! - A joint's second body (`child`) turns relative to its first (`parent`) positively about
-//!   `axis` (a unit vector); `point` is any point on the axis.
+//! - A joint's second body (`child`) moves relative to its first (`parent`) as its kind says
+//!   (SPEC §6, [`JointKind`]): positively about and along `axis` (a unit vector); `point` is any
+//!   point on the axis (a spherical joint's centre; for a prismatic joint only for drawing).
 //! - The drive angle is `drive_angle` plus the rotation of the drive joint from the described
 //!   configuration; `(min, max)` is the open interval of admissible drive angles.
 //!
 //! [`build`] turns an assembly into the engine's [`Model`], placed at other drive angles by
 //! loop closure.
 
-use crate::graph::{Body, BodyId, Joint, JointId};
+use crate::graph::{Body, BodyId, Joint, JointId, JointKind};
 use crate::model::{BuildError, Data, DriveRange, LoopClosure, Model, Placement, Placer};
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 
@@ -34,7 +35,7 @@ pub struct AssemblyBody {
     pub inertia: Matrix3<f64>,
 }
 
-/// One revolute joint of an [`Assembly`].
+/// One joint of an [`Assembly`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct AssemblyJoint {
     /// Name, unique in the assembly.
@@ -47,6 +48,11 @@ pub struct AssemblyJoint {
     pub point: Point3<f64>,
     /// Unit direction of the axis, world frame, described configuration.
     pub axis: Unit<Vector3<f64>>,
+    /// What relative motion the joint allows.
+    pub kind: JointKind,
+    /// A universal joint's second axis (perpendicular to `axis`, fixed in `child`), world frame,
+    /// described configuration; `None` for the other kinds.
+    pub axis2: Option<Unit<Vector3<f64>>>,
 }
 
 /// A mechanism assembled at one drive angle (see the module docs).
@@ -56,7 +62,7 @@ pub struct Assembly {
     pub name: String,
     /// Bodies, by [`BodyId`].
     pub bodies: Vec<AssemblyBody>,
-    /// Revolute joints, by [`JointId`].
+    /// Joints, by [`JointId`].
     pub joints: Vec<AssemblyJoint>,
     /// The fixed body (the base of SPEC §4).
     pub fixed: BodyId,
@@ -104,6 +110,11 @@ impl Assembly {
                     child: j.child,
                     point: jp.point,
                     axis: jp.axis,
+                    kind: j.kind,
+                    axis2: (j.kind == JointKind::Universal).then(|| {
+                        let c = model.topology.offsets[k] + 1;
+                        Unit::new_normalize(data.screws[c].angular())
+                    }),
                 }
             })
             .collect();
@@ -194,16 +205,28 @@ pub fn build(a: &Assembly) -> Result<Model, BuildError> {
             name: j.name.clone(),
             parent: j.parent,
             child: j.child,
+            kind: j.kind,
         })
         .collect();
+    let axes: Vec<Unit<Vector3<f64>>> = a
+        .joints
+        .iter()
+        .map(|j| Unit::new_normalize(j.axis.into_inner()))
+        .collect();
+    let axes2 = a
+        .joints
+        .iter()
+        .zip(&axes)
+        .map(|(j, u)| j.axis2.map_or(*u, |v| Unit::new_normalize(v.into_inner())))
+        .collect();
+    let ncoords = a.joints.iter().map(|j| j.kind.coordinates()).sum();
     let closure = LoopClosure::new(
-        a.joints
-            .iter()
-            .map(|j| Unit::new_normalize(j.axis.into_inner()))
-            .collect(),
+        axes,
+        axes2,
         a.joints.iter().map(|j| j.point).collect(),
         a.bodies.iter().map(|b| b.com).collect(),
         a.drive_angle,
+        ncoords,
     );
     let mut model = Model::with_placer(
         a.name.clone(),
@@ -230,6 +253,11 @@ pub fn build(a: &Assembly) -> Result<Model, BuildError> {
     crate::kinematics::closure::follow(&mut model);
     Ok(model)
 }
+
+/// Largest cosine between a universal joint's two axes accepted as perpendicular: an axis
+/// written with 12 significant digits is perpendicular to about 1e-12; a cross that is not
+/// would make the joint something else.
+pub const PERPENDICULAR_TOLERANCE: f64 = 1e-9;
 
 /// The checks of [`build`] before the graph's.
 fn validate(a: &Assembly) -> Result<(), BuildError> {
@@ -309,6 +337,57 @@ fn validate(a: &Assembly) -> Result<(), BuildError> {
                 n,
                 format!("joint {}: the axis must not be zero", j.name),
             ));
+        }
+        if let JointKind::Helical { pitch } = j.kind
+            && !(pitch.is_finite() && pitch != 0.0)
+        {
+            return Err(bad(
+                "pitch",
+                pitch,
+                format!(
+                    "joint {}: a helical joint's pitch must be finite and not 0",
+                    j.name
+                ),
+            ));
+        }
+        match (j.kind, j.axis2) {
+            (JointKind::Universal, Some(u2)) => {
+                let (u, v) = (j.axis.into_inner(), u2.into_inner());
+                let (nu, nv) = (u.norm(), v.norm());
+                if !(nv.is_finite() && nv > 0.0) {
+                    return Err(bad(
+                        "axis2",
+                        nv,
+                        format!("joint {}: axis2 must be finite and not zero", j.name),
+                    ));
+                }
+                let cos = u.dot(&v) / (nu * nv);
+                if cos.abs() > PERPENDICULAR_TOLERANCE {
+                    return Err(bad(
+                        "axis2",
+                        cos,
+                        format!(
+                            "joint {}: axis2 must be perpendicular to axis (cosine {cos:.3e})",
+                            j.name
+                        ),
+                    ));
+                }
+            }
+            (JointKind::Universal, None) => {
+                return Err(bad(
+                    "axis2",
+                    f64::NAN,
+                    format!("joint {}: a universal joint needs axis2", j.name),
+                ));
+            }
+            (_, Some(_)) => {
+                return Err(bad(
+                    "axis2",
+                    f64::NAN,
+                    format!("joint {}: only a universal joint has axis2", j.name),
+                ));
+            }
+            (_, None) => {}
         }
     }
     Ok(())

@@ -310,6 +310,7 @@ pub fn build(p: &TripleSleParams) -> Result<Model, BuildError> {
             name: name.to_string(),
             parent: BodyId(pa),
             child: BodyId(ch),
+            kind: crate::graph::JointKind::Revolute,
         })
         .collect();
     Model::new(

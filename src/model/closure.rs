@@ -6,14 +6,19 @@ use nalgebra::{Point3, Unit, Vector3};
 /// A mechanism's described configuration and the anchors of its continuation: what
 /// [`crate::kinematics::closure`] needs to place it at any drive angle, deterministically.
 ///
-/// Every joint angle `θ_j` is measured from the described configuration (where all are zero but
-/// the drive's, which is `q − drive_angle`). An anchor is a drive angle `q_k` at which the
-/// configuration was found by continuation from the described one when the model was built,
-/// with its joint angles `θ(q_k)`, rates `u = dθ/dq` and second derivatives `w = d²θ/dq²`.
+/// Every joint coordinate `θ_j` is measured from the described configuration (where all are
+/// zero but the drive's, which is `q − drive_angle`). An anchor is a drive angle `q_k` at which
+/// the configuration was found by continuation from the described one when the model was built,
+/// with its joint coordinates `θ(q_k)`, rates `u = dθ/dq` and second derivatives `w = d²θ/dq²`
+/// (for a spherical joint: its rotation vector, and its angular velocity along its first body's
+/// axes per unit drive rate and that one's derivative, [`crate::kinematics::closure`]).
 #[derive(Clone, PartialEq)]
 pub struct LoopClosure {
     /// Unit direction of every joint axis in the described configuration (world frame).
     pub(crate) axes: Vec<Unit<Vector3<f64>>>,
+    /// Every joint's second axis in the described configuration (world frame): a universal
+    /// joint's `axis2`; the first axis for the other kinds.
+    pub(crate) axes2: Vec<Unit<Vector3<f64>>>,
     /// A point on every joint axis in the described configuration (m, world frame).
     pub(crate) points: Vec<Point3<f64>>,
     /// Every body's centre of mass in the described configuration (m, world frame).
@@ -104,15 +109,18 @@ impl LoopClosure {
     /// ([`crate::kinematics::closure::follow`]) replaces the anchors.
     pub(crate) fn new(
         axes: Vec<Unit<Vector3<f64>>>,
+        axes2: Vec<Unit<Vector3<f64>>>,
         points: Vec<Point3<f64>>,
         coms: Vec<Point3<f64>>,
         drive_angle: f64,
+        ncoords: usize,
     ) -> Self {
-        let zeros = vec![0.0; axes.len()];
+        let zeros = vec![0.0; ncoords];
         let mut anchors = Anchors::default();
         anchors.push(drive_angle, &zeros, &zeros, &zeros);
         Self {
             axes,
+            axes2,
             points,
             coms,
             drive_angle,

@@ -54,6 +54,8 @@ fn joint(
         child: BodyId(child),
         point,
         axis: Unit::new_normalize(axis),
+        kind: screwfmu::graph::JointKind::Revolute,
+        axis2: None,
     }
 }
 
@@ -665,6 +667,8 @@ fn random_assembly() -> impl Strategy<Value = Assembly> {
                         child: BodyId(if c == p { (c + 1) % nb as u32 } else { c }),
                         point: Point3::from(point),
                         axis: Unit::new_normalize(axis),
+                        kind: screwfmu::graph::JointKind::Revolute,
+                        axis2: None,
                     }
                 })
                 .collect();

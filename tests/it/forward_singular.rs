@@ -80,6 +80,7 @@ fn model() -> Model {
         name: name.into(),
         parent: BodyId(p),
         child: BodyId(c),
+        kind: screwfmu::graph::JointKind::Revolute,
     };
     let joints = vec![j("OA", 0, 1), j("A", 1, 2), j("B", 2, 3), j("OB", 0, 3)];
     let psi_far = ((((B - A) * (B - A)) - D * D - C * C) / (2.0 * D * C)).acos();

@@ -22,6 +22,7 @@ mod forward;
 mod forward_singular;
 mod free_floating;
 mod golden_values;
+mod joint_kinds;
 mod mechanism_file;
 mod mobility_cases;
 mod screw_props;

@@ -43,6 +43,7 @@ fn single_loop(name: &str, axes: Axes) -> Model {
             name: format!("J{k}"),
             parent: BodyId(k as u32),
             child: BodyId(((k + 1) % n) as u32),
+            kind: screwfmu::graph::JointKind::Revolute,
         })
         .collect();
     Model::new(

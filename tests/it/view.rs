@@ -159,6 +159,8 @@ fn four_bar_with_pendulum() -> (Model, Trajectory) {
         child: BodyId(child),
         point: Point3::from(p),
         axis: Unit::new_normalize(Vector3::y()),
+        kind: screwfmu::graph::JointKind::Revolute,
+        axis2: None,
     };
     let a = Assembly {
         name: "FourBar".into(),

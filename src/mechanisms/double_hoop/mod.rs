@@ -368,6 +368,7 @@ pub fn build_part(p: &DoubleHoopParams, part: Part) -> Result<Model, BuildError>
                 name: joint_name(js, s, p.sides, part),
                 parent: body(js.parent),
                 child: body(js.child),
+                kind: crate::graph::JointKind::Revolute,
             });
         }
     }

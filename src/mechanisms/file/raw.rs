@@ -58,6 +58,9 @@ pub(super) struct RawJoint {
     pub bodies: Option<Spanned<Vec<Spanned<String>>>>,
     pub point: Option<Numbers>,
     pub axis: Option<Numbers>,
+    pub kind: Option<Spanned<String>>,
+    pub pitch: Option<Spanned<f64>>,
+    pub axis2: Option<Numbers>,
 }
 
 /// The file read leniently (unknown keys ignored, every value kept as TOML), only to find which

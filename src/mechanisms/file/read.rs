@@ -6,7 +6,7 @@ use super::raw::{Numbers, Outline, RawBody, RawFile, RawJoint};
 use super::{
     DEFAULT_DURATION, FileError, Item, Location, MechanismFile, Scenario, Source, finite, unit_axis,
 };
-use crate::graph::{BodyId, JointId};
+use crate::graph::{BodyId, JointId, JointKind};
 use crate::mechanisms::assembly::{Assembly, AssemblyBody, AssemblyJoint};
 use nalgebra::{Matrix3, Point3, Vector3};
 use std::collections::HashMap;
@@ -378,6 +378,21 @@ impl Reader<'_> {
                 name: shown(dj.get_ref()),
             });
         };
+        // NOTE: one drive, an angle (rad): its FMU ports are §3's. A drive on a translation or
+        // on a joint of several coordinates is SPEC §6's next step (issue 20).
+        let drive_kind = joints[drive_k].kind;
+        if !matches!(drive_kind, JointKind::Revolute | JointKind::Helical { .. }) {
+            return Err(FileError::Schema {
+                at: self.at(dj.span().start),
+                message: format!(
+                    "drive.joint '{}' is a {} joint; a drive is the angle of a revolute or \
+                     helical joint",
+                    shown(dj.get_ref()),
+                    drive_kind.name()
+                ),
+                context: String::new(),
+            });
+        }
         let mut angle_of = |v: Option<Spanned<f64>>,
                             key: &str,
                             expected: &'static str,
@@ -581,23 +596,50 @@ impl Reader<'_> {
                 }
             }
         }
-        let Some(point) = j.point else {
-            return Err(missing(
-                "point",
-                "a point [x, y, z] on the axis, in m, world frame",
-            ));
+        let kind = self.kind(&j.kind, j.pitch, &name, table)?;
+        // SPEC §6: a prismatic joint's point is only for drawing (default: the origin); a
+        // spherical joint has a point and no axis (its rotation has no preferred axis: the
+        // engine's z, for drawing).
+        let point = match (j.point, kind) {
+            (Some(point), _) => {
+                let (point, o) =
+                    self.numbers::<3>(point, "point", &ctx, "3 numbers [x, y, z] (m)")?;
+                self.spans.joints[k].point = o;
+                point
+            }
+            (None, JointKind::Prismatic) => [0.0; 3],
+            (None, _) => {
+                return Err(missing(
+                    "point",
+                    "a point [x, y, z] on the axis, in m, world frame",
+                ));
+            }
         };
-        let (point, o) = self.numbers::<3>(point, "point", &ctx, "3 numbers [x, y, z] (m)")?;
-        self.spans.joints[k].point = o;
-        let Some(axis) = j.axis else {
-            return Err(missing(
-                "axis",
-                "the axis direction [x, y, z], any length > 0",
-            ));
+        let axis = match (j.axis, kind) {
+            (Some(axis), JointKind::Spherical) => {
+                return Err(FileError::Schema {
+                    at: self.at(axis.span().start),
+                    message: format!(
+                        "'axis' of joint '{}': a spherical joint has no axis (only 'point')",
+                        shown(&name)
+                    ),
+                    context: String::new(),
+                });
+            }
+            (Some(axis), _) => {
+                let (axis, o) =
+                    self.numbers::<3>(axis, "axis", &ctx, "3 numbers [x, y, z], a direction")?;
+                self.spans.joints[k].axis = o;
+                axis
+            }
+            (None, JointKind::Spherical) => [0.0, 0.0, 1.0],
+            (None, _) => {
+                return Err(missing(
+                    "axis",
+                    "the axis direction [x, y, z], any length > 0",
+                ));
+            }
         };
-        let (axis, o) =
-            self.numbers::<3>(axis, "axis", &ctx, "3 numbers [x, y, z], a direction")?;
-        self.spans.joints[k].axis = o;
         let src = Source::Text {
             origin: self.origin,
             text: self.text,
@@ -618,12 +660,148 @@ impl Reader<'_> {
                 joint: shown(&name),
             });
         };
+        let axis2 = self.axis2(j.axis2, kind, &axis, &name, &ctx)?;
         Ok(AssemblyJoint {
             name,
             parent: ids[0],
             child: ids[1],
             point: Point3::from(point),
             axis,
+            kind,
+            axis2,
         })
+    }
+
+    /// A joint's `kind` (default revolute) and a helical joint's `pitch`.
+    fn kind(
+        &self,
+        kind: &Option<Spanned<String>>,
+        pitch: Option<Spanned<f64>>,
+        name: &str,
+        table: usize,
+    ) -> Result<JointKind, FileError> {
+        let schema = |offset: usize, message: String| FileError::Schema {
+            at: self.at(offset),
+            message,
+            context: String::new(),
+        };
+        let kind_at = kind.as_ref().map_or(table, |k| k.span().start);
+        let kind = match kind.as_ref().map(|k| k.get_ref().as_str()) {
+            None | Some("revolute") => JointKind::Revolute,
+            Some("prismatic") => JointKind::Prismatic,
+            Some("cylindrical") => JointKind::Cylindrical,
+            Some("universal") => JointKind::Universal,
+            Some("spherical") => JointKind::Spherical,
+            Some("helical") => {
+                let Some(p) = &pitch else {
+                    return Err(self.missing(
+                        Some(table),
+                        "pitch",
+                        format!(" in joint '{}'", shown(name)),
+                        "the helical joint's translation per radian (m/rad, not 0; > 0 right-handed)",
+                    ));
+                };
+                let v = *p.get_ref();
+                if !(v.is_finite() && v != 0.0 && v.abs() <= super::MAX_MAGNITUDE) {
+                    return Err(schema(
+                        p.span().start,
+                        format!(
+                            "'pitch' of joint '{}' is {v}; expected a finite translation per radian (m/rad), not 0, of magnitude at most {:e}",
+                            shown(name),
+                            super::MAX_MAGNITUDE
+                        ),
+                    ));
+                }
+                JointKind::Helical { pitch: v }
+            }
+            Some(other) => {
+                return Err(schema(
+                    kind_at,
+                    format!(
+                        "'kind' of joint '{}' is '{}'; expected one of revolute, prismatic, helical, cylindrical, universal, spherical",
+                        shown(name),
+                        shown(other)
+                    ),
+                ));
+            }
+        };
+        if let (Some(p), false) = (&pitch, matches!(kind, JointKind::Helical { .. })) {
+            return Err(schema(
+                p.span().start,
+                format!(
+                    "'pitch' of joint '{}': only a helical joint has a pitch (this one is {})",
+                    shown(name),
+                    kind.name()
+                ),
+            ));
+        }
+        Ok(kind)
+    }
+
+    /// A universal joint's `axis2`: required there, perpendicular to `axis`; refused elsewhere.
+    fn axis2(
+        &self,
+        axis2: Option<Numbers>,
+        kind: JointKind,
+        axis: &nalgebra::Unit<Vector3<f64>>,
+        name: &str,
+        ctx: &str,
+    ) -> Result<Option<nalgebra::Unit<Vector3<f64>>>, FileError> {
+        let schema = |offset: usize, message: String| FileError::Schema {
+            at: self.at(offset),
+            message,
+            context: String::new(),
+        };
+        let Some(raw) = axis2 else {
+            if kind == JointKind::Universal {
+                let table = self.spans.joints.last().map(|j| j.table);
+                return Err(self.missing(
+                    table,
+                    "axis2",
+                    format!(" in joint '{}'", shown(name)),
+                    "the universal joint's second axis [x, y, z], perpendicular to axis",
+                ));
+            }
+            return Ok(None);
+        };
+        let at = raw.span().start;
+        if kind != JointKind::Universal {
+            return Err(schema(
+                at,
+                format!(
+                    "'axis2' of joint '{}': only a universal joint has a second axis (this one is {})",
+                    shown(name),
+                    kind.name()
+                ),
+            ));
+        }
+        let (v, _) = self.numbers::<3>(raw, "axis2", ctx, "3 numbers [x, y, z], a direction")?;
+        let v = Vector3::from(v);
+        let Some(u2) = v
+            .iter()
+            .all(|x| x.is_finite() && x.abs() <= super::MAX_MAGNITUDE)
+            .then(|| unit_axis(v))
+            .flatten()
+        else {
+            return Err(schema(
+                at,
+                format!(
+                    "'axis2' of joint '{}' is {v:?}; expected a finite direction of length > 0",
+                    shown(name)
+                ),
+            ));
+        };
+        let cos = axis.dot(&u2);
+        if cos.abs() > crate::mechanisms::assembly::PERPENDICULAR_TOLERANCE {
+            return Err(schema(
+                at,
+                format!(
+                    "'axis2' of joint '{}' is not perpendicular to its axis (cosine {cos:.3e}, at most {:e} accepted)",
+                    shown(name),
+                    crate::mechanisms::assembly::PERPENDICULAR_TOLERANCE
+                ),
+            ));
+        }
+        Ok(Some(u2))
     }
 }

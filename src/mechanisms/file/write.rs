@@ -6,6 +6,7 @@
 //! `nan` (a [`MechanismFile`] has none). Names are `[A-Za-z_][A-Za-z0-9_]*` and need no escapes.
 
 use super::MechanismFile;
+use crate::graph::JointKind;
 use std::fmt::Write as _;
 
 /// Width at which the opening comment's lists wrap.
@@ -40,10 +41,15 @@ impl MechanismFile {
         let _ = writeln!(
             s,
             "# {} bodies, numbered from 0 in the order of the [[body]] tables (the number follows each\n\
-             # header); {} revolute joints, numbered likewise; {} independent loops. Fixed body: {fixed};\n\
+             # header); {} {}joints, numbered likewise; {} independent loops. Fixed body: {fixed};\n\
              # drive: joint {drive}, admissible angles ({}, {}) rad.",
             a.bodies.len(),
             a.joints.len(),
+            if a.joints.iter().all(|j| j.kind == JointKind::Revolute) {
+                "revolute "
+            } else {
+                ""
+            },
             loops,
             f(a.min),
             f(a.max),
@@ -113,13 +119,25 @@ impl MechanismFile {
         for (k, j) in a.joints.iter().enumerate() {
             let _ = writeln!(
                 s,
-                "\n[[joint]] # {k}\nname = \"{}\"\nbodies = [\"{}\", \"{}\"]\npoint = {}\naxis = {}",
+                "\n[[joint]] # {k}\nname = \"{}\"\nbodies = [\"{}\", \"{}\"]",
                 j.name,
                 a.bodies[j.parent.index()].name,
                 a.bodies[j.child.index()].name,
-                list(j.point.coords.iter()),
-                list(j.axis.iter())
             );
+            // SPEC §6: `kind` only where it is not the default, so a revolute file is §5's.
+            if j.kind != JointKind::Revolute {
+                let _ = writeln!(s, "kind = \"{}\"", j.kind.name());
+            }
+            if let JointKind::Helical { pitch } = j.kind {
+                let _ = writeln!(s, "pitch = {}", f(pitch));
+            }
+            let _ = writeln!(s, "point = {}", list(j.point.coords.iter()));
+            if j.kind != JointKind::Spherical {
+                let _ = writeln!(s, "axis = {}", list(j.axis.iter()));
+            }
+            if let Some(u2) = &j.axis2 {
+                let _ = writeln!(s, "axis2 = {}", list(u2.iter()));
+            }
         }
         if !self.extra.is_empty() {
             #[derive(serde::Serialize)]
@@ -224,6 +242,7 @@ mod tests {
                     name: j.name.clone(),
                     parent: j.parent,
                     child: j.child,
+                    kind: j.kind,
                 })
                 .collect();
             let t = Topology::new(&names, &joints, a.fixed).unwrap();
