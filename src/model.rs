@@ -283,6 +283,22 @@ impl Model {
         self.topology.offsets[self.drive.index()]
     }
 
+    /// The name of coordinate `c`: its joint's, with the coordinate's 1-based number in brackets
+    /// for a joint of several (`"U[2]"`).
+    pub fn coord_name(&self, c: usize) -> String {
+        let j = self.topology.joint_of_coord(c);
+        let joint = &self.joints[j.index()];
+        if joint.kind.coordinates() == 1 {
+            joint.name.clone()
+        } else {
+            format!(
+                "{}[{}]",
+                joint.name,
+                c - self.topology.offsets[j.index()] + 1
+            )
+        }
+    }
+
     /// Whether every joint has one coordinate (revolute, prismatic, helical): coordinate and
     /// joint indices are then the same.
     pub fn one_coordinate_joints(&self) -> bool {

@@ -172,18 +172,12 @@ pub fn mobility_at_with(
 /// The [`Explanation`] of a DOF ≠ 1 at `q` from the SVD of the (scaled) constraint matrix,
 /// padded with zero rows to be at least square so that the SVD gives the whole null space.
 fn explain(model: &Model, q: f64, dof: usize) -> Result<Option<Explanation>, KinematicsError> {
-    let cols = model.njoints();
+    let cols = model.ncoords();
     let rows = 6 * model.topology.loops.len();
     if dof == 1 || cols == 0 {
         return Ok(None);
     }
-    let mut placement = crate::model::Placement::default();
-    super::place(model, q, &mut placement)?;
-    let screws: Vec<Twist> = placement
-        .joints
-        .iter()
-        .map(|jp| Twist::revolute(&jp.axis, &jp.point))
-        .collect();
+    let screws: Vec<Twist> = super::screws_at(model, q)?;
     let a = constraint_matrix(model, &screws, true);
     let mut padded = DMatrix::zeros(rows.max(cols), cols);
     padded.rows_mut(0, rows).copy_from(&a);
@@ -261,9 +255,9 @@ fn joint_rates(model: &Model, v: &[f64]) -> JointRates {
         return Vec::new();
     }
     v.iter()
-        .zip(&model.joints)
-        .filter(|(x, _)| (*x / big).abs() >= RATE_ZERO)
-        .map(|(x, j)| (j.name.clone(), x / big))
+        .enumerate()
+        .filter(|(_, x)| (*x / big).abs() >= RATE_ZERO)
+        .map(|(c, x)| (model.coord_name(c), x / big))
         .collect()
 }
 

@@ -776,7 +776,10 @@ fn a_dof_2_file_names_its_free_motions_as_joint_rates() {
     assert_eq!(names, ["A", "B", "C", "D"], "{r}");
     // Bennett (1903): θ3 = −θ1 and θ4 = −θ2, so the rates of C and D are −A's and −B's.
     let x: Vec<f64> = m[1].iter().map(|(_, x)| *x).collect();
-    assert!((x[0] - 1.0).abs() <= PRINTED_RATE && (x[2] + 1.0).abs() <= PRINTED_RATE, "{r}");
+    assert!(
+        (x[0] - 1.0).abs() <= PRINTED_RATE && (x[2] + 1.0).abs() <= PRINTED_RATE,
+        "{r}"
+    );
     assert!((x[1] + x[3]).abs() <= 2.0 * PRINTED_RATE, "{r}");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -809,7 +812,10 @@ fn a_dof_0_file_names_the_joints_that_lock_it() {
         let names: Vec<&str> = v.iter().map(|(n, _)| n.as_str()).collect();
         assert_eq!(names, ["A", "B", "C", "D"], "{r}");
         // Near the Bennett motion it would have untilted (A 1, C −1, B = −D).
-        assert!((v[0].1 - 1.0).abs() <= PRINTED_RATE && (v[2].1 + 1.0).abs() < 0.05, "{r}");
+        assert!(
+            (v[0].1 - 1.0).abs() <= PRINTED_RATE && (v[2].1 + 1.0).abs() < 0.05,
+            "{r}"
+        );
         let s: f64 = locked
             .split("singular value is ")
             .nth(1)

@@ -216,22 +216,26 @@ fn the_slider_crank_has_dof_one_by_the_screw_rank() {
     assert_eq!(m.ncoords(), 4);
 }
 
-/// An R S U R (or R S S R) spatial four-bar: ground 0, crank 1, coupler 2, rocker 3; ground
-/// pivots A at the origin (axis z) and D at (1, 0, 0.1) (axis tilted out of the plane), crank
-/// 0.25, coupler about 1, rocker about 0.8: a crank-rocker (Grashof: 0.25 + 1.0 < 0.8 + 1.0),
-/// assembled at crank angle θ0.
-fn rsxr(third: JointKind, first: JointKind, theta0: f64, min: f64, max: f64) -> Assembly {
-    let a = [0.0, 0.0, 0.0];
-    let dpt = Vector3::new(1.0, 0.0, 0.1);
-    let daxis = Vector3::new(0.1, -0.15, 1.0).normalize();
+/// The R S x R linkage's rocker pivot D and its axis (tilted out of the plane).
+fn rsxr_rocker() -> (Vector3<f64>, Vector3<f64>) {
+    (
+        Vector3::new(1.0, 0.0, 0.1),
+        Vector3::new(0.1, -0.15, 1.0).normalize(),
+    )
+}
+
+/// The R S x R linkage's spherical joint B and third joint C at crank angle θ0: C on the
+/// rocker's circle about D (radius 0.8, in the plane ⊥ its axis) at distance 1 from B, in the
+/// upper assembly mode.
+fn rsxr_points(theta0: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let (dpt, daxis) = rsxr_rocker();
     let b = Vector3::new(0.25 * theta0.cos(), 0.25 * theta0.sin(), 0.0);
-    // C on the rocker's circle about D (radius 0.8, in the plane ⊥ daxis) at distance 1 from B.
     let e1 = daxis.cross(&Vector3::z()).normalize();
     let e1 = if e1.x > 0.0 { e1 } else { -e1 };
     let e2 = daxis.cross(&e1);
     let on_circle = |psi: f64| dpt + (e1 * psi.cos() + e2 * psi.sin()) * 0.8;
     let f = |psi: f64| (on_circle(psi) - b).norm() - 1.0;
-    // Bisection for the upper assembly mode (ψ in (0, π)).
+    // Bisection for ψ in (0, π).
     let (mut lo, mut hi) = (0.0f64, std::f64::consts::PI);
     if f(lo) > 0.0 {
         std::mem::swap(&mut lo, &mut hi);
@@ -244,7 +248,17 @@ fn rsxr(third: JointKind, first: JointKind, theta0: f64, min: f64, max: f64) -> 
             lo = mid;
         }
     }
-    let c = on_circle(0.5 * (lo + hi));
+    (b, on_circle(0.5 * (lo + hi)))
+}
+
+/// An R S U R (or R S S R) spatial four-bar: ground 0, crank 1, coupler 2, rocker 3; ground
+/// pivots A at the origin (axis z) and D at (1, 0, 0.1) (axis tilted out of the plane), crank
+/// 0.25, coupler about 1, rocker about 0.8: a crank-rocker (Grashof: 0.25 + 1.0 < 0.8 + 1.0),
+/// assembled at crank angle θ0.
+fn rsxr(third: JointKind, first: JointKind, theta0: f64, min: f64, max: f64) -> Assembly {
+    let a = [0.0, 0.0, 0.0];
+    let (dpt, daxis) = rsxr_rocker();
+    let (b, c) = rsxr_points(theta0);
     let (b, c) = ([b.x, b.y, b.z], [c.x, c.y, c.z]);
     let mid = |p: [f64; 3], q: [f64; 3]| {
         [
@@ -307,6 +321,18 @@ fn spatial_four_bars_have_their_textbook_mobility() {
     ))
     .unwrap();
     assert_eq!(mobility(&rssr, 0.9), (6, 2, 2));
+    // The idle spin is one of the free motions: the coupler turning about its S–S line with
+    // crank and rocker still, rates d at B (coupler relative to crank) and −d at C (rocker
+    // relative to coupler) along the line's direction d, is in the null space of the screw
+    // constraint matrix (the described configuration: every frame has the world's axes).
+    let screws = kinematics::screws_at(&rssr, 0.9).unwrap();
+    let a = kinematics::constraint_matrix(&rssr, &screws, false);
+    let (pb, pc) = rsxr_points(0.9);
+    let dir = (pc - pb).normalize();
+    let spin =
+        nalgebra::DVector::from_vec(vec![0.0, dir.x, dir.y, dir.z, -dir.x, -dir.y, -dir.z, 0.0]);
+    // Sums of a few products of unit-sized numbers: rounding below 1e-15.
+    assert!((&a * &spin).amax() <= 1e-15, "{}", (&a * &spin).amax());
     let rsur = assembly::build(&rsxr(
         JointKind::Universal,
         JointKind::Revolute,
