@@ -23,7 +23,7 @@ pub struct MobilityReport {
     pub q: f64,
     /// Bodies, the fixed one included.
     pub bodies: usize,
-    /// Revolute joints.
+    /// Joints (of any kind).
     pub joints: usize,
     /// Independent loops (`joints − bodies + 1`).
     pub loops: usize,
@@ -31,7 +31,7 @@ pub struct MobilityReport {
     pub rows: usize,
     /// Numerical rank of the constraint matrix.
     pub rank: usize,
-    /// Instantaneous mobility `joints − rank`.
+    /// Instantaneous mobility `coordinates − rank` (one coordinate per revolute joint).
     pub dof: usize,
     /// Redundant (over-) constraints `rows − rank`.
     pub redundant: usize,
@@ -114,17 +114,14 @@ pub fn mobility_at_with(
     q: f64,
     method: RankMethod,
 ) -> Result<MobilityReport, KinematicsError> {
-    let mut placement = crate::model::Placement::default();
-    super::place(model, q, &mut placement)?;
-    let screws: Vec<Twist> = placement
-        .joints
-        .iter()
-        .map(|jp| Twist::revolute(&jp.axis, &jp.point))
-        .collect();
-    let cols = model.njoints();
+    // One column per joint coordinate (SPEC §6); the sparse QR's columns are joints, so a
+    // model with multi-coordinate joints takes the SVD.
+    let screws: Vec<Twist> = super::screws_at(model, q)?;
+    let cols = model.ncoords();
     let rows = 6 * model.topology.loops.len();
     let method = match method {
         RankMethod::Auto if cols <= AUTO_SVD_MAX_JOINTS => RankMethod::Svd,
+        _ if !model.one_coordinate_joints() => RankMethod::Svd,
         RankMethod::Auto => RankMethod::SparseQr,
         m => m,
     };
@@ -156,7 +153,7 @@ pub fn mobility_at_with(
         name: model.name.clone(),
         q,
         bodies: model.nbodies(),
-        joints: cols,
+        joints: model.njoints(),
         loops,
         rows,
         rank,
@@ -175,18 +172,12 @@ pub fn mobility_at_with(
 /// The [`Explanation`] of a DOF ≠ 1 at `q` from the SVD of the (scaled) constraint matrix,
 /// padded with zero rows to be at least square so that the SVD gives the whole null space.
 fn explain(model: &Model, q: f64, dof: usize) -> Result<Option<Explanation>, KinematicsError> {
-    let cols = model.njoints();
+    let cols = model.ncoords();
     let rows = 6 * model.topology.loops.len();
     if dof == 1 || cols == 0 {
         return Ok(None);
     }
-    let mut placement = crate::model::Placement::default();
-    super::place(model, q, &mut placement)?;
-    let screws: Vec<Twist> = placement
-        .joints
-        .iter()
-        .map(|jp| Twist::revolute(&jp.axis, &jp.point))
-        .collect();
+    let screws: Vec<Twist> = super::screws_at(model, q)?;
     let a = constraint_matrix(model, &screws, true);
     let mut padded = DMatrix::zeros(rows.max(cols), cols);
     padded.rows_mut(0, rows).copy_from(&a);
@@ -264,9 +255,9 @@ fn joint_rates(model: &Model, v: &[f64]) -> JointRates {
         return Vec::new();
     }
     v.iter()
-        .zip(&model.joints)
-        .filter(|(x, _)| (*x / big).abs() >= RATE_ZERO)
-        .map(|(x, j)| (j.name.clone(), x / big))
+        .enumerate()
+        .filter(|(_, x)| (*x / big).abs() >= RATE_ZERO)
+        .map(|(c, x)| (model.coord_name(c), x / big))
         .collect()
 }
 
