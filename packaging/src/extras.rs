@@ -4,7 +4,7 @@
 
 use crate::{Res, cargo, root, run};
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 /// The main job's sweep: 4 preloads x 2 dampings on a LocalCluster (workers = cores), coarse
 /// steps and 50 s runs (every point latches by then, the slowest at 44 s): under a minute on 2
@@ -41,7 +41,12 @@ const FMI_CRATE: &str = "tests/fmi-crate/Cargo.toml";
 /// fmt, clippy and the tests of the `fmi`-crate importer (after `cargo xtask fmu`), in
 /// `target/fmi-crate`.
 pub fn fmi_crate_tests() -> Res<()> {
-    ensure_libclang()?;
+    // bindgen loads libclang: Debian's libclang-dev, from refreshed lists when missing.
+    crate::apt::require(
+        &["libclang-dev"],
+        "the fmi crate's bindgen build",
+        &root().join("target/apt.log"),
+    )?;
     let target = root().join("target/fmi-crate");
     let manifest = root().join(FMI_CRATE);
     run(
@@ -71,40 +76,4 @@ pub fn fmi_crate_tests() -> Res<()> {
         run(&mut cmd, what)?;
     }
     Ok(())
-}
-
-/// Debian's libclang-dev (bindgen loads libclang), installed quietly when it is not.
-fn ensure_libclang() -> Res<()> {
-    let installed = Command::new("dpkg-query")
-        .args(["-W", "-f=${Status}", "libclang-dev"])
-        .output()
-        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains("install ok installed"));
-    if installed {
-        return Ok(());
-    }
-    println!("xtask: installing libclang-dev (the fmi crate's bindgen build needs libclang)");
-    let apt = |args: &[&str]| {
-        Command::new("apt-get")
-            .args(args)
-            .env("DEBIAN_FRONTEND", "noninteractive")
-            .stdout(Stdio::null())
-            .status()
-            .is_ok_and(|s| s.success())
-    };
-    let install = [
-        "install",
-        "-y",
-        "-qq",
-        "--no-install-recommends",
-        "libclang-dev",
-    ];
-    if apt(&install) || (apt(&["update", "-qq"]) && apt(&install)) {
-        Ok(())
-    } else {
-        Err(
-            "libclang-dev is not installed and `apt-get install libclang-dev` failed \
-             (run it as root, or install libclang another way)"
-                .into(),
-        )
-    }
 }

@@ -29,6 +29,7 @@
 mod apt;
 mod doc;
 mod extras;
+mod msrv;
 mod strip;
 mod win64;
 mod wine;
@@ -41,36 +42,80 @@ use std::process::{Command, ExitCode};
 
 type Res<T> = Result<T, String>;
 
+/// The workspace the xtask runs in: the parent of the `packaging` manifest that cargo names at
+/// run time (`cargo run` sets `CARGO_MANIFEST_DIR` for the program), so that a copied or moved
+/// checkout, whose xtask binary cargo does not rebuild, packages into itself; the path it was
+/// built at only when it runs outside cargo.
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
+    workspace_root(
+        std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from),
+        Path::new(env!("CARGO_MANIFEST_DIR")),
+    )
+}
+
+/// [`root`] from the run-time manifest directory (if any) and the build-time one: the first
+/// whose parent holds this workspace's `packaging/Cargo.toml`.
+fn workspace_root(run_time: Option<PathBuf>, build_time: &Path) -> PathBuf {
+    run_time
+        .iter()
+        .map(PathBuf::as_path)
+        .chain([build_time])
+        .filter_map(Path::parent)
+        .find(|w| w.join("packaging/Cargo.toml").is_file() && w.join("Cargo.toml").is_file())
         .map(Path::to_path_buf)
         .unwrap_or_else(|| PathBuf::from("."))
 }
 
+/// How a task failed, as the CLI's exit codes say (docs/cli.md): bad arguments or input (a
+/// mechanism file that does not read) are 2, a failed build or test is 1.
+enum Failure {
+    /// Exit 2: the command line or a file it names.
+    Usage(String),
+    /// Exit 1: the task ran and failed.
+    Task(String),
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    let task = |r: Res<()>| r.map_err(Failure::Task);
     let r = match args.first().map(String::as_str) {
-        Some("fmu") => parse_fmu_options(&args[1..]).and_then(|o| match &o.mechanism {
-            Some(file) => build_file_fmu(&o, file).map(|_| ()),
-            None => build_fmus(&o).map(|_| ()),
-        }),
-        Some("run") => run_main_job(),
-        Some("test") => run_tests(),
-        Some("test-windows") => run_windows_tests(),
-        Some("fmi-crate") => extras::fmi_crate_tests(),
-        _ => Err(
+        Some("fmu") => fmu_command(&args[1..]),
+        Some("run") => task(run_main_job()),
+        Some("test") => task(run_tests()),
+        Some("test-windows") => task(run_windows_tests()),
+        Some("fmi-crate") => task(extras::fmi_crate_tests()),
+        _ => Err(Failure::Usage(
             "usage: cargo xtask fmu [--hoop-n N | --mechanism FILE [--out PATH]] \
              [--platforms linux64,win64] | run | test | test-windows | fmi-crate"
                 .into(),
-        ),
+        )),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
+        Err(Failure::Usage(e)) => {
+            eprintln!("xtask: {e}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Task(e)) => {
             eprintln!("xtask: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+/// `cargo xtask fmu …`: the options and a mechanism file are read and checked before anything
+/// is built, so a mistake in either is one line and exit 2 at once, not after a cold build.
+fn fmu_command(args: &[String]) -> Result<(), Failure> {
+    let o = parse_fmu_options(args).map_err(Failure::Usage)?;
+    match &o.mechanism {
+        Some(file) => {
+            let (bytes, mech) = read_file_mechanism(file).map_err(Failure::Usage)?;
+            let binaries = fmu_binaries(o.platforms).map_err(Failure::Task)?;
+            package_file_fmu_read(bytes, mech, o.out.as_deref(), &binaries)
+                .map(|_| ())
+                .map_err(Failure::Task)
+        }
+        None => build_fmus(&o).map(|_| ()).map_err(Failure::Task),
     }
 }
 
@@ -277,11 +322,12 @@ fn build_all_fmus(platforms: win64::Platforms) -> Res<Vec<(PathBuf, Option<Mecha
     Ok(all)
 }
 
-/// `cargo xtask fmu --mechanism FILE [--out PATH]`: the FMU of a mechanism file (SPEC §5), with
-/// the file verbatim in its `resources/`, where the binary reads it at `fmi2Instantiate`.
-fn build_file_fmu(o: &FmuOptions, file: &Path) -> Res<PathBuf> {
-    let binaries = fmu_binaries(o.platforms)?;
-    package_file_fmu(file, o.out.as_deref(), &binaries).map(|r| r.0)
+/// A mechanism file's bytes and its mechanism (read, checked and placed), or its one-line error.
+fn read_file_mechanism(file: &Path) -> Res<(Vec<u8>, Mechanism)> {
+    let bytes = read_mechanism_file(file)?;
+    let mech = Mechanism::from_file_bytes(&bytes, &file.display().to_string())
+        .map_err(|e| e.to_string())?;
+    Ok((bytes, mech))
 }
 
 /// The FMU of a mechanism file with the binaries already built; returns its path and mechanism.
@@ -290,9 +336,18 @@ fn package_file_fmu(
     out: Option<&Path>,
     binaries: &Binaries,
 ) -> Res<(PathBuf, Mechanism)> {
-    let bytes = read_mechanism_file(file)?;
-    let mech = Mechanism::from_file_bytes(&bytes, &file.display().to_string())
-        .map_err(|e| e.to_string())?;
+    let (bytes, mech) = read_file_mechanism(file)?;
+    package_file_fmu_read(bytes, mech, out, binaries)
+}
+
+/// `cargo xtask fmu --mechanism FILE [--out PATH]` once the file is read: the FMU with the file
+/// verbatim in its `resources/`, where the binary reads it at `fmi2Instantiate`.
+fn package_file_fmu_read(
+    bytes: Vec<u8>,
+    mech: Mechanism,
+    out: Option<&Path>,
+    binaries: &Binaries,
+) -> Res<(PathBuf, Mechanism)> {
     let table = Served::Mechanism(Box::new(mech.clone())).table();
     let id = table.model_identifier().to_string();
     let path = out.map_or_else(
@@ -461,7 +516,20 @@ fn venv_python() -> Res<PathBuf> {
 }
 
 fn run_main_job() -> Res<()> {
-    let all = build_all_fmus(win64::Platforms::Available)?;
+    // The product has both binaries: the cross toolchain is installed as the tests install it;
+    // where it cannot be (not root, no sudo; no apt-get), one line says why and the FMUs are
+    // linux64 only.
+    let win64 = match win64::install(&root()) {
+        Ok(_) => true,
+        Err(e) => {
+            println!("xtask: packaging linux64 binaries only: {e}");
+            false
+        }
+    };
+    let all = build_all_fmus(win64::Platforms::Listed {
+        linux64: true,
+        win64,
+    })?;
     cli_deployments()?;
     let paths: Vec<PathBuf> = all.iter().map(|f| f.0.clone()).collect();
     write_view_pages(&paths)?;
@@ -535,30 +603,21 @@ fn write_view_pages(fmus: &[PathBuf]) -> Res<()> {
     Ok(())
 }
 
-/// Debian's Chromium for the browser test (tests/python/test_view.py): installed quietly with
-/// apt-get when missing (after `apt-get update` if the package lists do not have it yet).
+/// Debian's Chromium for the browser test (tests/python/test_view.py), from refreshed package
+/// lists when missing.
 fn ensure_chromium() -> Res<()> {
     const CHROMIUM: &str = "/usr/bin/chromium";
-    if Path::new(CHROMIUM).exists() {
-        return Ok(());
+    apt::require(
+        &["chromium"],
+        "the browser test",
+        &root().join("target/apt.log"),
+    )?;
+    match Path::new(CHROMIUM).exists() {
+        true => Ok(()),
+        false => Err(format!(
+            "the browser test needs {CHROMIUM}, which the chromium package did not install"
+        )),
     }
-    println!("xtask: installing chromium (apt-get) for the browser test");
-    let apt = |args: &[&str]| {
-        Command::new("apt-get")
-            .args(args)
-            .env("DEBIAN_FRONTEND", "noninteractive")
-            .stdout(std::process::Stdio::null())
-            .status()
-            .is_ok_and(|s| s.success())
-    };
-    let installed = apt(&["install", "-y", "-qq", "chromium"])
-        || (apt(&["update", "-qq"]) && apt(&["install", "-y", "-qq", "chromium"]));
-    if !installed {
-        return Err(format!(
-            "cannot install chromium with apt-get (the browser test needs {CHROMIUM})"
-        ));
-    }
-    Ok(())
 }
 
 /// The default scenario at the default experiment's output points, as fmpy's input signal.
@@ -630,22 +689,31 @@ fn cli_deployments() -> Res<()> {
 /// The Windows leg of `cargo xtask test` alone: the FMUs with both binaries, `pytest
 /// tests/windows` under Wine (docs/windows.md).
 fn run_windows_tests() -> Res<()> {
-    let windows = wine::toolchain_for_tests(&root());
+    let windows = windows_leg_toolchain()?;
     build_all_fmus(wine::platforms(&windows))?;
     wine::run_leg(&root(), &venv_python()?, windows)
+}
+
+/// The Windows leg's toolchain: `Ok(Err(why))` skips the leg (nothing may be installed here),
+/// `Err` fails the tests (apt-get ran and could not give what the leg needs: a stale or broken
+/// package source must not pass as a skipped leg).
+fn windows_leg_toolchain() -> Res<Res<win64::Toolchain>> {
+    match wine::toolchain_for_tests(&root()) {
+        Ok(tc) => Ok(Ok(tc)),
+        Err(apt::Unavailable::NotPermitted(why)) => Ok(Err(why)),
+        Err(apt::Unavailable::Failed(why)) => Err(format!("the Windows leg: {why}")),
+    }
 }
 
 /// The memory harness `tests/memcheck.rs` (the packaged FMUs through their C ABI: both drive
 /// modes, both mechanisms and the bus, FMU states, bad calls) under valgrind memcheck: any
 /// invalid read or write, use of uninitialized memory, or definite or indirect leak fails.
 fn memcheck() -> Res<()> {
-    if Command::new("valgrind").arg("--version").output().is_err() {
-        return Err(
-            "valgrind not found: it is on every machine kind of this project (Debian \
-                    package valgrind)"
-                .into(),
-        );
-    }
+    apt::require(
+        &["valgrind"],
+        "the memory harness",
+        &root().join("target/apt.log"),
+    )?;
     // The features of the workspace test run above, so nothing is rebuilt.
     let out = cargo()
         .args(["test", "-p", "screwfmu", "--features", "panic-injection"])
@@ -707,7 +775,7 @@ fn run_tests() -> Res<()> {
         ]),
         "cargo clippy",
     )?;
-    let windows = wine::toolchain_for_tests(&root());
+    let windows = windows_leg_toolchain()?;
     build_all_fmus(wine::platforms(&windows))?;
     run(
         cargo().args([
@@ -738,6 +806,28 @@ fn run_tests() -> Res<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A copied checkout (whose xtask binary still carries the original's path) packages into
+    /// the copy: the run-time manifest directory wins when it is a workspace; the build-time one
+    /// serves outside cargo or when the run-time one is not a workspace.
+    #[test]
+    fn the_workspace_is_where_cargo_runs_the_xtask_not_where_it_was_built() {
+        let base = std::env::temp_dir().join(format!("screwfmu-root-{}", std::process::id()));
+        let (original, copy) = (base.join("original"), base.join("copy"));
+        for w in [&original, &copy] {
+            std::fs::create_dir_all(w.join("packaging")).unwrap();
+            std::fs::write(w.join("Cargo.toml"), "[workspace]\n").unwrap();
+            std::fs::write(w.join("packaging/Cargo.toml"), "[package]\n").unwrap();
+        }
+        let (orig_pkg, copy_pkg) = (original.join("packaging"), copy.join("packaging"));
+        assert_eq!(workspace_root(Some(copy_pkg.clone()), &orig_pkg), copy);
+        assert_eq!(workspace_root(None, &orig_pkg), original);
+        assert_eq!(
+            workspace_root(Some(base.join("elsewhere")), &orig_pkg),
+            original
+        );
+        let _ = std::fs::remove_dir_all(&base);
+    }
 
     /// One FMU with both binaries: the same bytes each time it is packaged (the zip is the same
     /// function of its entries), one description for both platforms, the binaries under their

@@ -10,6 +10,8 @@
 //! do not have.
 
 use crate::Res;
+use crate::apt::{self, Unavailable};
+use crate::msrv::{self, Needed, Version};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -41,9 +43,64 @@ pub const SYSTEM_DLLS: [&str; 8] = [
     "ws2_32.dll",
 ];
 
-/// The one command that installs [`PACKAGES`].
+/// Debian's Rust among [`PACKAGES`]: upgraded together when the installed rustc is older than
+/// the build needs (the std sources must be the compiler's own).
+pub const RUST_PACKAGES: [&str; 3] = ["rustc-web", "cargo-web", "rust-web-src"];
+
+/// The one command that installs [`PACKAGES`] from refreshed lists.
 pub fn install_command() -> String {
-    format!("sudo apt-get install {}", PACKAGES.join(" "))
+    format!(
+        "sudo apt-get update && sudo apt-get install {}",
+        PACKAGES.join(" ")
+    )
+}
+
+/// The rustc of the cross toolchain (`/usr/bin/rustc`, or `SCREWFMU_WIN64_RUSTC`).
+fn debian_rustc() -> PathBuf {
+    PathBuf::from(std::env::var("SCREWFMU_WIN64_RUSTC").unwrap_or_else(|_| "/usr/bin/rustc".into()))
+}
+
+/// `Err` (one line: the version found, the version needed and who needs it) when `found` is
+/// older than `needed`.
+fn check_rustc(found: Version, needed: &Needed, rustc: &Path) -> Res<()> {
+    if found < needed.version {
+        return Err(format!(
+            "{} is rustc {found}, the win64 build needs rustc {} ({}'s rust-version)",
+            rustc.display(),
+            needed.version,
+            needed.by
+        ));
+    }
+    Ok(())
+}
+
+/// Installs the cross toolchain from refreshed package lists (module [`crate::apt`]) and makes
+/// sure its rustc is as new as the library's dependency tree needs ([`crate::msrv`]), upgrading
+/// Debian's Rust when it is older; the toolchain found, or why it cannot be had.
+pub fn install(root: &Path) -> Result<Toolchain, Unavailable> {
+    let log = root.join("target/apt.log");
+    let what = "the win64 FMU binary";
+    apt::ensure(&PACKAGES, what, &log)?;
+    let needed = msrv::needed(root, TARGET).map_err(Unavailable::Failed)?;
+    let rustc = debian_rustc();
+    let found = msrv::rustc_version(&rustc).map_err(Unavailable::Failed)?;
+    if found < needed.version {
+        println!(
+            "xtask: {} is rustc {found}, the win64 build needs {} ({}): upgrading Debian's Rust",
+            rustc.display(),
+            needed.version,
+            needed.by
+        );
+        apt::upgrade(&RUST_PACKAGES, what, &log)?;
+        let now = msrv::rustc_version(&rustc).map_err(Unavailable::Failed)?;
+        check_rustc(now, &needed, &rustc).map_err(|e| {
+            Unavailable::Failed(format!(
+                "{e}, and apt-get update and upgrade of {} gave no newer one",
+                RUST_PACKAGES.join(" ")
+            ))
+        })?;
+    }
+    Toolchain::find(root).map_err(Unavailable::Failed)
 }
 
 /// The cross toolchain's programs.
@@ -66,13 +123,14 @@ fn runs(program: &Path) -> bool {
 
 impl Toolchain {
     /// Debian's cargo and rustc (`/usr/bin`, or `SCREWFMU_WIN64_CARGO`, `SCREWFMU_WIN64_RUSTC`)
-    /// with the std sources in the rustc's sysroot, and mingw-w64's gcc and binutils on PATH;
-    /// `Err` says what is missing, in one line.
-    pub fn find() -> Res<Toolchain> {
+    /// with the std sources in the rustc's sysroot, the rustc as new as the workspace at `root`
+    /// needs, and mingw-w64's gcc and binutils on PATH; `Err` says what is missing or too old,
+    /// in one line.
+    pub fn find(root: &Path) -> Res<Toolchain> {
         let var = |k: &str, d: &str| PathBuf::from(std::env::var(k).unwrap_or_else(|_| d.into()));
         let tc = Toolchain {
             cargo: var("SCREWFMU_WIN64_CARGO", "/usr/bin/cargo"),
-            rustc: var("SCREWFMU_WIN64_RUSTC", "/usr/bin/rustc"),
+            rustc: debian_rustc(),
             gcc: "x86_64-w64-mingw32-gcc".into(),
             strip: "x86_64-w64-mingw32-strip".into(),
             objdump: "x86_64-w64-mingw32-objdump".into(),
@@ -100,6 +158,8 @@ impl Toolchain {
                 return Err(format!("{p} not found"));
             }
         }
+        let needed = msrv::needed(root, TARGET)?;
+        check_rustc(msrv::rustc_version(&tc.rustc)?, &needed, &tc.rustc)?;
         Ok(tc)
     }
 
@@ -292,7 +352,7 @@ impl Platforms {
     /// [`Platforms::Available`] without the toolchain, `None` after a one-line note that says
     /// how to install it.
     pub fn dll(self, root: &Path, rustflags: &str) -> Res<Option<Vec<u8>>> {
-        self.dll_from(Toolchain::find, |tc| tc.build(root, rustflags))
+        self.dll_from(|| Toolchain::find(root), |tc| tc.build(root, rustflags))
     }
 
     /// [`Self::dll`] with the toolchain from `find`, the DLL from `build`.
@@ -394,5 +454,25 @@ mod tests {
         assert_eq!(linux_only.dll_from(untouched, never), Ok(None));
         let note = missing_note("x");
         assert!(!note.contains('\n') && note.contains("sudo apt-get install rustc-web cargo-web"));
+        assert!(note.contains("apt-get update"), "{note}");
+    }
+
+    /// The one line of a too-old Debian rustc names the version found, the version needed and
+    /// the package that needs it; an equal or newer one passes.
+    #[test]
+    fn a_rustc_older_than_the_tree_needs_is_refused_in_one_line() {
+        let needed = Needed {
+            version: Version(1, 89, 0),
+            by: "nalgebra 0.35.0".into(),
+        };
+        let rustc = Path::new("/usr/bin/rustc");
+        let e = check_rustc(Version(1, 85, 0), &needed, rustc).unwrap_err();
+        assert_eq!(
+            e,
+            "/usr/bin/rustc is rustc 1.85.0, the win64 build needs rustc 1.89.0 (nalgebra \
+             0.35.0's rust-version)"
+        );
+        assert_eq!(check_rustc(Version(1, 89, 0), &needed, rustc), Ok(()));
+        assert_eq!(check_rustc(Version(1, 96, 0), &needed, rustc), Ok(()));
     }
 }

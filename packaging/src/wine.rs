@@ -10,6 +10,7 @@
 //! `tests/windows/bcryptprimitives.c` (never part of an FMU).
 
 use crate::Res;
+use crate::apt::Unavailable;
 use crate::win64::Toolchain;
 use std::io::Read as _;
 use std::path::{Path, PathBuf};
@@ -280,16 +281,17 @@ fn wine_has(name: &str) -> bool {
     .any(|d| Path::new(d).join(name).exists())
 }
 
-/// What the Windows leg needs, installed when missing (as root: [`crate::apt::ensure`]): the
-/// cross toolchain and Wine. `Err` says why the leg cannot run here.
-pub fn toolchain_for_tests(root: &Path) -> Res<Toolchain> {
-    let packages: Vec<&str> = crate::win64::PACKAGES
-        .into_iter()
-        .chain([PACKAGE])
-        .collect();
-    crate::apt::ensure(&packages, &root.join("target/windows/apt.log"))?;
-    wine_programs()?;
-    Toolchain::find()
+/// What the Windows leg needs, installed from refreshed package lists when missing or too old
+/// ([`crate::win64::install`]): the cross toolchain and Wine. `Err` says why the leg cannot run
+/// here: [`Unavailable::NotPermitted`] skips it, [`Unavailable::Failed`] fails the tests.
+pub fn toolchain_for_tests(root: &Path) -> Result<Toolchain, Unavailable> {
+    crate::apt::ensure(
+        &[PACKAGE],
+        "the Windows tests",
+        &root.join("target/apt.log"),
+    )?;
+    wine_programs().map_err(Unavailable::Failed)?;
+    crate::win64::install(root)
 }
 
 /// The FMUs' platforms for the tests: win64 required when the leg can run.
