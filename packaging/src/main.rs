@@ -807,6 +807,31 @@ fn run_tests() -> Res<()> {
 mod tests {
     use super::*;
 
+    /// A mistyped mechanism file or option is exit 2 and one line, found before any build (the
+    /// file is read and placed first: `fmu_command` returns before `fmu_binaries` is called).
+    #[test]
+    fn a_bad_mechanism_file_or_option_is_a_usage_error_before_any_build() {
+        let dir = std::env::temp_dir().join(format!("screwfmu-badfile-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let bad = dir.join("typo.toml");
+        std::fs::write(&bad, "name = \"X\"\nbodies = 3\n").unwrap();
+        let args = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let usage = |r: Result<(), Failure>| match r {
+            Err(Failure::Usage(m)) => m,
+            Err(Failure::Task(m)) => panic!("a task failure, not a usage error: {m}"),
+            Ok(()) => panic!("accepted"),
+        };
+        let m = usage(fmu_command(&args(&["--mechanism", bad.to_str().unwrap()])));
+        assert!(
+            m.contains("typo.toml:2:1") && m.contains("bodies") && !m.contains('\n'),
+            "{m}"
+        );
+        let m = usage(fmu_command(&args(&["--mechanism", "/nonexistent/x.toml"])));
+        assert!(m.contains("/nonexistent/x.toml"), "{m}");
+        assert!(usage(fmu_command(&args(&["--bogus"]))).contains("--bogus"));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
     /// A copied checkout (whose xtask binary still carries the original's path) packages into
     /// the copy: the run-time manifest directory wins when it is a workspace; the build-time one
     /// serves outside cargo or when the run-time one is not a workspace.
