@@ -13,7 +13,8 @@
 //!   the torque-driven example `examples/torque_deployment.py` into `out/torque/`, and the
 //!   attitude-coupling example `examples/attitude_coupling.py` (hoop on the spacecraft bus, both
 //!   drives) into `out/coupling/`; each FMU's page with its 3D view goes to `out/view/`; and a
-//!   small design sweep on Dask (`examples/sweep.py`) into `out/sweep/`.
+//!   small design sweep on Dask (`examples/sweep.py`) into `out/sweep/`. It installs the win64
+//!   toolchain as the tests do (module `win64`), so the product has both binaries.
 //! - `cargo xtask test`: fmt, clippy, the FMUs, `cargo test --workspace`, the memory harness
 //!   `tests/memcheck.rs` under valgrind, the Python venv, Debian's Chromium when missing (the
 //!   browser test) and `pytest tests/python` (with the call-sequence fuzzer on every packaged
@@ -24,7 +25,9 @@
 //!   with Windows fmpy, `tests/windows`), or says in one line why it skipped it;
 //!   `cargo xtask test-windows` runs that leg alone.
 //!
-//! Every failure ends the task with a one-line message and a non-zero exit code.
+//! What the tasks install comes from refreshed package lists and is checked (modules `apt`,
+//! `msrv`; docs/packaging.md). Every failure ends the task with a one-line message and a
+//! non-zero exit code: 2 for bad arguments or a mechanism file that does not read, 1 otherwise.
 
 mod apt;
 mod doc;
@@ -511,6 +514,11 @@ fn venv_python() -> Res<PathBuf> {
             "tests/python/requirements.txt",
         ]),
         "pip install -r tests/python/requirements.txt",
+    )?;
+    // The pins fix each version; `pip check` that what an older venv already held fits them.
+    run(
+        Command::new(&py).args(["-m", "pip", "check", "--disable-pip-version-check"]),
+        "pip check (the venv's packages against their requirements)",
     )?;
     Ok(py)
 }
