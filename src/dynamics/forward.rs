@@ -120,9 +120,23 @@ pub enum EventKind {
     ReboundFolded,
     /// The drive stopped and stuck by Coulomb friction.
     Stuck,
-    /// The drive broke loose from sticking.
+    /// The drive broke loose from sticking, or left the stop it rested against.
     Released,
+    /// Came to rest against an end stop: the rebounds accumulated (the next one would have
+    /// been shorter or slower than the integrator resolves, see [`REST_FLIGHT_STEPS`]); the
+    /// stop holds the drive while the load pushes into it.
+    Rested,
 }
+
+/// A rebound comes to rest against its stop (the end of the Zeno sequence of rebounds under a
+/// load pushing into the stop: infinitely many in a finite time) when the integrator could
+/// neither follow nor locate it: its height `ẋ⁺² / (2 |ẍ|)` (under the acceleration at the
+/// stop) is within the position tolerance `atol + rtol |x|`, its rate below `atol`, or its
+/// flight `2 |ẋ⁺| / |ẍ|` shorter than this many minimum steps `h_min`. (Followed further, the
+/// rebounds' heights reach the rounding of the landing position and one is missed: the drive
+/// then passes the stop.) The rebounds before it shrink geometrically (by the restitution each), so
+/// the energy the rest event dissipates, `½ m ẋ⁻²`, is at most `1/e²` times the last rebound's.
+pub const REST_FLIGHT_STEPS: f64 = 16.0;
 
 /// One event: when, what, and the generalized impulse (N·m·s) the stop applied.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -158,7 +172,8 @@ pub struct ForwardState {
     pub inputs: DriveInputs,
     /// Latched at the deployment limit.
     pub latched: bool,
-    /// Stuck by Coulomb friction.
+    /// Held at rest: stuck by Coulomb friction, or resting against an end stop while the load
+    /// pushes into it ([`EventKind::Rested`]).
     pub stuck: bool,
     /// Sign of the friction torque in the current segment (sign of motion; 0 at rest).
     pub friction_sign: f64,
@@ -584,9 +599,24 @@ impl ForwardState {
         let map = CoordMap::of(self);
         self.pending = None;
         let qd_angle = map.angle_of(&p).qd;
+        let q_angle = map.angle_of(&p).q;
         if self.latched {
             p.q = map.stops(&cfg.stops).0;
             p.qd = 0.0;
+        } else if qd_angle == 0.0
+            && p.qd == 0.0
+            && let Some(into) = at_stop(cfg, q_angle)
+            && !(map.direction() < 0.0 && into > 0.0)
+        {
+            // At rest against a stop: held while the load pushes into it (or friction holds it).
+            // Not at the double hoop's singular deployed stop (see `apply_event`).
+            let ts = static_torque(model, data, kin, cfg, &self.inputs.at(p.t), q_angle)?;
+            self.stuck = into * ts >= -cfg.drive.coulomb;
+            self.friction_sign = if self.stuck || cfg.drive.coulomb == 0.0 {
+                0.0
+            } else {
+                ts.signum()
+            };
         } else if qd_angle == 0.0 && cfg.drive.coulomb > 0.0 {
             let ts = static_torque(
                 model,
@@ -666,6 +696,16 @@ pub fn advance(
             s.impulse_total += ev.impulse;
             events.push(ev);
             s.restart(model, data, kin, cfg, post)?;
+            // NOTE: a rebound's first step ends before the apex (|ẋ/ẍ|): a step that held the
+            // whole flight, out and back, would start and end on the stop's side and miss it.
+            let a = s.seg.a;
+            if matches!(
+                ev.kind,
+                EventKind::ReboundDeployed | EventKind::ReboundFolded
+            ) && a.qd * a.qdd < 0.0
+            {
+                s.h_next = s.h_next.min((a.qd / a.qdd).abs()).max(cfg.tol.h_min);
+            }
             continue;
         }
         if s.seg.b.t >= t1 {
@@ -675,9 +715,14 @@ pub fn advance(
             if s.stuck {
                 // Break loose when the torques at rest exceed the friction (inputs change only at
                 // restarts, and q is constant while stuck, so checking here suffices).
+                // Against a stop: when the load pulls away from it by more than the friction.
                 let q = map.angle_of(&s.seg.b).q;
                 let ts = static_torque(model, data, kin, cfg, &s.inputs.at(s.seg.b.t), q)?;
-                if ts.abs() > cfg.drive.coulomb {
+                let release = match at_stop(cfg, q) {
+                    Some(into) => into * ts < -cfg.drive.coulomb,
+                    None => ts.abs() > cfg.drive.coulomb,
+                };
+                if release {
                     let p = s.seg.b;
                     s.stuck = false;
                     events.push(Event {
@@ -773,6 +818,19 @@ pub fn advance(
     s.t = t1;
     *state = s;
     Ok(events)
+}
+
+/// `Some(+1)` if drive angle `q` is exactly at the deployment stop, `Some(−1)` at the folded
+/// one (the sign of a torque pushing into it), else `None`. Exact: a state is put on a stop
+/// by an event, at the stop's value.
+fn at_stop(cfg: &ForwardConfig, q: f64) -> Option<f64> {
+    if q == cfg.stops.deployed {
+        Some(1.0)
+    } else if q == cfg.stops.folded {
+        Some(-1.0)
+    } else {
+        None
+    }
 }
 
 /// An event function of the state: crossing from negative to non-negative is the event.
@@ -887,16 +945,57 @@ fn apply_event(
         };
         Ok::<_, ForwardError>((post, ev))
     };
+    // A rebound at `x` with rate `xd_after` away from the stop, or the rest against it when
+    // that rebound is below the integrator's resolution (REST_FLIGHT_STEPS).
+    let rebound = |x: f64, xd_after: f64, kind: EventKind, data: &mut Data| {
+        let away = Point {
+            t: end.t,
+            q: x,
+            qd: xd_after,
+            qdd: 0.0,
+        };
+        let qd_away = map.angle_of(&away).qd;
+        let sign = if cfg.drive.coulomb > 0.0 {
+            qd_away.signum()
+        } else {
+            0.0
+        };
+        let a = map.accel(
+            model,
+            data,
+            kin,
+            cfg,
+            &s.inputs.at(end.t),
+            x,
+            xd_after,
+            sign,
+        )?;
+        let returns = a * xd_after < 0.0;
+        let flight = 2.0 * (xd_after / a).abs();
+        let height = 0.5 * xd_after * xd_after / a.abs();
+        let resolution = cfg.tol.atol + cfg.tol.rtol * x.abs();
+        // NOTE: not at the double hoop's singular deployed stop (`SqrtToDeployed`), where the
+        // generalized inertia vanishes and no load at rest can be evaluated.
+        let singular_stop = map.direction() < 0.0 && kind == EventKind::ReboundDeployed;
+        if returns
+            && !singular_stop
+            && (height <= resolution
+                || xd_after.abs() <= cfg.tol.atol
+                || flight <= REST_FLIGHT_STEPS * cfg.tol.h_min)
+        {
+            stop_event(x, 0.0, EventKind::Rested, data)
+        } else {
+            stop_event(x, xd_after, kind, data)
+        }
+    };
     if near(end.q, x_dep) && dir * end.qd > 0.0 {
         return match stops.mode {
             StopMode::Latch => stop_event(x_dep, 0.0, EventKind::Latched, data),
-            StopMode::Rebound(e) => {
-                stop_event(x_dep, -e * end.qd, EventKind::ReboundDeployed, data)
-            }
+            StopMode::Rebound(e) => rebound(x_dep, -e * end.qd, EventKind::ReboundDeployed, data),
         };
     }
     if near(end.q, x_fold) && dir * end.qd < 0.0 {
-        return stop_event(
+        return rebound(
             x_fold,
             -restitution * end.qd,
             EventKind::ReboundFolded,

@@ -464,7 +464,10 @@ impl Instance {
             self.v.events = self.v.events.saturating_add(1);
             if matches!(
                 ev.kind,
-                EventKind::Latched | EventKind::ReboundDeployed | EventKind::ReboundFolded
+                EventKind::Latched
+                    | EventKind::ReboundDeployed
+                    | EventKind::ReboundFolded
+                    | EventKind::Rested
             ) {
                 self.v.latch_impulse = ev.impulse;
                 self.v.latch_energy = -ev.energy;
@@ -1358,6 +1361,7 @@ fn put_event(b: &mut Vec<u8>, e: &Event) {
         EventKind::ReboundFolded => 2,
         EventKind::Stuck => 3,
         EventKind::Released => 4,
+        EventKind::Rested => 5,
     });
     put(b, impulse);
     put(b, energy);
@@ -1433,6 +1437,7 @@ fn get_event(r: &mut Reader) -> Option<Event> {
         2 => EventKind::ReboundFolded,
         3 => EventKind::Stuck,
         4 => EventKind::Released,
+        5 => EventKind::Rested,
         _ => return None,
     };
     Some(Event {

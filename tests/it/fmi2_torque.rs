@@ -541,3 +541,107 @@ fn the_setup_experiment_tolerance_sets_the_integrator_tolerance() {
     // Below 1e-14 the tolerance is clamped: the same run as 1e-14.
     assert_eq!(run(Some(1e-30)).to_bits(), reference.to_bits());
 }
+
+/// The kinetic energy changes of the end-stop events in `logEvents` messages.
+pub(crate) fn event_energies(log: &[(i32, String, String)]) -> (Vec<String>, f64) {
+    let mut kinds = Vec::new();
+    let mut sum = 0.0;
+    for (_, cat, m) in log {
+        if cat != "logEvents" || !m.contains(" at t = ") {
+            continue;
+        }
+        kinds.push(m.split(' ').next().unwrap().to_string());
+        if let Some(x) = m.split("kinetic energy change ").nth(1) {
+            sum += x.trim_end_matches(" J").parse::<f64>().unwrap();
+        }
+    }
+    (kinds, sum)
+}
+
+/// Energy balance of a run from rest to rest under a constant drive torque with no drive
+/// spring or damper: T (q_end − q_0) = ΔV − Σ ΔK_events. The integrator's local errors
+/// (rtol = atol = 1e-10) over the ~1e4 steps and the event landings make the balance good to
+/// about 1e-8 of the work; 1e-6 leaves a margin and still catches any rebound's energy
+/// (1e-4 of the work and more) or a missed event.
+pub(crate) const REST_ENERGY_TOL: f64 = 1e-6;
+
+/// A constant torque into a rebounding stop (stopMode = 1, restitution 0.5) from rest at
+/// `q0`: the rebounds accumulate and the drive comes to rest against the stop (a "Rested"
+/// event), held there with no error at 10 ms and 1 ms communication steps alike; the energy
+/// is accounted for. Then a smaller load still pushing in holds it, and one pulling away
+/// releases it.
+fn comes_to_rest_against_the_stop(
+    kind: MechanismKind,
+    stop: &str,
+    q0: f64,
+    torque: f64,
+    [hold, pull]: [f64; 2],
+    t_end: f64,
+) {
+    for h in [1e-2, 1e-3] {
+        let f = Fmu::torque(
+            kind,
+            &[("stopMode", 1)],
+            &[
+                ("torque_in", torque),
+                ("restitution", 0.5),
+                ("angle_start", q0),
+                ("speed_start", 0.0),
+            ],
+            None,
+        );
+        let stop_q = f.get(stop);
+        let v0 = f.get("potentialEnergy");
+        let mut log = f.take_log();
+        let n = (t_end / h).round() as usize;
+        for k in 0..n {
+            f.step_ok(k as f64 * h, h);
+            log.extend(f.take_log());
+        }
+        let (kinds, dk) = event_energies(&log);
+        assert_eq!(
+            kinds.last().map(String::as_str),
+            Some("Rested"),
+            "{kind:?} h = {h}: {kinds:?}"
+        );
+        assert!(kinds.len() > 3, "{kinds:?}");
+        assert_eq!(
+            (f.get("angle"), f.get("speed")),
+            (stop_q, 0.0),
+            "{kind:?} h = {h}"
+        );
+        assert_eq!(f.get("kineticEnergy"), 0.0);
+        let work = torque * (stop_q - q0);
+        let dv = f.get("potentialEnergy") - v0;
+        assert!(
+            (work - (dv - dk)).abs() <= REST_ENERGY_TOL * work.abs(),
+            "{kind:?} h = {h}: work {work}, dV {dv}, event energies {dk}"
+        );
+        // Held while the load pushes in (`hold` against gravity, which pushes the unit open:
+        // the net load still points into the stop), nothing changes.
+        assert_eq!(f.set("torque_in", hold), fmi2OK);
+        for k in n..n + 10 {
+            f.step_ok(k as f64 * h, h);
+        }
+        assert_eq!(
+            (f.get("angle"), f.get("speed")),
+            (stop_q, 0.0),
+            "{kind:?}: held"
+        );
+        // Released when the load pulls away (at the change of torque_in, where the integrator
+        // restarts in the right state: no event, as for friction).
+        assert_eq!(f.set("torque_in", pull), fmi2OK);
+        for k in n + 10..n + 20 {
+            f.step_ok(k as f64 * h, h);
+        }
+        assert!(
+            f.get("angle") < stop_q && f.get("speed") < 0.0,
+            "{kind:?}: released"
+        );
+    }
+}
+
+#[test]
+fn a_constant_torque_into_a_rebounding_stop_comes_to_rest_on_the_built_ins() {
+    comes_to_rest_against_the_stop(SLE, "beta_max", 1.3, 2.0, [-60.0, -100.0], 4.0);
+}
