@@ -541,3 +541,75 @@ fn a_file_fmus_range_messages_give_the_users_range_and_name_the_value() {
         "{log:?}"
     );
 }
+
+/// A constant torque into a rebounding stop on file FMUs (the case of Bennett.fmu under 5 N·m,
+/// which missed the stop at t ≈ 2.45 s): the rebounds accumulate and the drive comes to rest
+/// against `angle_max` with no error, at 10 ms and 1 ms steps; the energy is accounted for
+/// (see `fmi2_torque::REST_ENERGY_TOL`).
+#[test]
+fn a_constant_torque_into_a_rebounding_stop_comes_to_rest_on_a_file_fmu() {
+    use crate::fmi2_torque::{REST_ENERGY_TOL, event_energies};
+    let (name, torque, t_end): (&str, f64, f64) = ("bennett.toml", 5.0, 5.0);
+    for h in [1e-2, 1e-3] {
+        let (f, dir) = open(name);
+        // SAFETY: live instance, one-element arrays.
+        unsafe {
+            assert_eq!(
+                fmi2_set_debug_logging(f.c, fmi2True, 0, std::ptr::null()),
+                fmi2OK
+            );
+            for (n, x) in [("driveMode", 1), ("stopMode", 1)] {
+                let v = f.vr(n);
+                assert_eq!(fmi2_set_integer(f.c, &v, 1, &x), fmi2OK, "{n}");
+            }
+        }
+        f.set("torque_in", torque);
+        f.set("restitution", 0.5);
+        // SAFETY: live instance.
+        unsafe {
+            assert_eq!(fmi2_setup_experiment(f.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!(fmi2_enter_initialization_mode(f.c), fmi2OK);
+            assert_eq!(fmi2_exit_initialization_mode(f.c), fmi2OK);
+        }
+        let [q0, v0, stop] = f.get(&["angle", "potentialEnergy", "angle_max"])[..] else {
+            unreachable!()
+        };
+        let n = (t_end / h).round() as usize;
+        for k in 0..n {
+            // SAFETY: live instance.
+            let s = unsafe { fmi2_do_step(f.c, k as f64 * h, h, fmi2True) };
+            assert_eq!(
+                s,
+                fmi2OK,
+                "{name} h = {h}, t = {}: {:?}",
+                k as f64 * h,
+                f.log
+                    .lock()
+                    .unwrap()
+                    .iter()
+                    .filter(|l| l.0 != fmi2OK)
+                    .collect::<Vec<_>>()
+            );
+        }
+        let log = std::mem::take(&mut *f.log.lock().unwrap());
+        let (kinds, dk) = event_energies(&log);
+        assert_eq!(
+            kinds.last().map(String::as_str),
+            Some("Rested"),
+            "{name} h = {h}: {kinds:?}"
+        );
+        let [q, qd, k, v] = f.get(&["angle", "speed", "kineticEnergy", "potentialEnergy"])[..]
+        else {
+            unreachable!()
+        };
+        assert_eq!((q, qd, k), (stop, 0.0, 0.0), "{name} h = {h}");
+        let work = torque * (stop - q0);
+        assert!(
+            (work - (v - v0 - dk)).abs() <= REST_ENERGY_TOL * work.abs(),
+            "{name} h = {h}: work {work}, dV {}, event energies {dk}",
+            v - v0
+        );
+        drop(f);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
