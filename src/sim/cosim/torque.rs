@@ -89,7 +89,10 @@ impl CoSim {
             self.v.events = self.v.events.saturating_add(1);
             if matches!(
                 ev.kind,
-                EventKind::Latched | EventKind::ReboundDeployed | EventKind::ReboundFolded
+                EventKind::Latched
+                    | EventKind::ReboundDeployed
+                    | EventKind::ReboundFolded
+                    | EventKind::Rested
             ) {
                 self.v.latch_impulse = ev.impulse;
                 self.v.latch_energy = -ev.energy;
