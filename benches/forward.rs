@@ -44,11 +44,11 @@ fn deploy(model: &Model, data: &mut Data, kin: &dyn Evaluator, cfg: &ForwardConf
 }
 
 /// The triple-SLE run with the general screw solve ([`GeneralPath`]) and with the closed-form
-/// rates the FMU uses ([`sle3::SleRates`]), against the general path at tolerance 1e-14.
+/// rates the FMU uses ([`sle3::evaluator`]), against the general path at tolerance 1e-14.
 fn bench(c: &mut Criterion) {
     let model = sle3::build(&sle3::TripleSleParams::default()).expect("model");
     let mut data = Data::new(&model);
-    let fast = sle3::SleRates::new();
+    let fast = sle3::evaluator();
     let reference = deploy(&model, &mut data, &GeneralPath, &config(1e-14));
     let fast_reference = deploy(&model, &mut data, &fast, &config(1e-14));
     println!(

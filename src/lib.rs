@@ -23,6 +23,7 @@
 pub mod bus;
 pub mod dynamics;
 pub mod fmi2;
+pub mod fnv;
 pub mod graph;
 pub mod kinematics;
 pub mod mechanisms;

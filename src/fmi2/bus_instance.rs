@@ -27,7 +27,7 @@ use super::common::{
 };
 use super::status::{Fmi2Error, Fmi2Res};
 use super::unit::{FmuState, Unit, foreign_state};
-use crate::bus::{Bus, BusLoad, BusOutputs, BusState, LoadInertia};
+use crate::sim::bus::{Bus, BusLoad, BusOutputs, BusState, LoadInertia};
 use crate::variables::bus::{self as busvars, BusRole, BusTable, INPUT_COUNT, Quantity};
 use crate::variables::{Causality, VarType};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};

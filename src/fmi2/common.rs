@@ -9,6 +9,7 @@
 
 use super::description::LOG_CATEGORIES;
 use super::status::{Fmi2Error, Fmi2Res};
+use crate::sim::fnv;
 use crate::variables::{Causality, VarType, Variable};
 use std::path::{Path, PathBuf};
 
@@ -374,12 +375,7 @@ pub fn open_state<'a>(bytes: &'a [u8], version: u32, guid: &str) -> Result<Reade
 
 /// FNV-1a 64 of `b` (detects corruption; not a cryptographic check).
 pub fn checksum(b: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &x in b {
-        h ^= u64::from(x);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
+    fnv::fnv1a_64(b, fnv::OFFSET_BASIS)
 }
 
 /// Appends `x` bit-exact (little-endian bits).

@@ -140,7 +140,7 @@ pub fn guid<T: Describe + ?Sized>(table: &T) -> String {
 }
 
 fn guid_of(text: &str) -> String {
-    let x = crate::mechanisms::catalogue::fnv1a_128(text.as_bytes());
+    let x = crate::sim::fnv::fnv1a_128(text.as_bytes());
     let h = format!("{x:032x}");
     format!(
         "{{{}-{}-{}-{}-{}}}",

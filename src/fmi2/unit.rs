@@ -13,7 +13,6 @@ use super::common::{Category, Core, LogRecord, State};
 use super::description;
 use super::instance::{Instance, SavedState};
 use super::status::{Fmi2Error, Fmi2Res};
-use crate::mechanisms::file;
 use crate::sim::{Mechanism, MechanismKind};
 use crate::variables::VariableTable;
 use crate::variables::bus::{self as busvars, BusTable};
@@ -276,7 +275,7 @@ impl Served {
             return Ok(Self::all());
         };
         let mech_path = dir.join(MECHANISM_FILE);
-        if let Some(bytes) = read_bounded(&mech_path, file::MAX_FILE_BYTES as u64)? {
+        if let Some(bytes) = read_bounded(&mech_path, crate::sim::MAX_FILE_BYTES as u64)? {
             let origin = format!("resources/{MECHANISM_FILE}");
             let m = Mechanism::from_file_bytes(&bytes, &origin).map_err(|e| e.to_string())?;
             return Ok(vec![Served::Mechanism(Box::new(m))]);

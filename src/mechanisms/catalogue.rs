@@ -399,18 +399,7 @@ pub fn content_digest(bytes: &[u8]) -> String {
     format!("{:032x}", fnv1a_128(bytes))
 }
 
-/// The 128-bit FNV-1a hash used for GUIDs and content digests.
-pub fn fnv1a_128(bytes: &[u8]) -> u128 {
-    let fnv = |offset: u64| {
-        let mut h = offset;
-        for &b in bytes {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-        h
-    };
-    (u128::from(fnv(0xcbf2_9ce4_8422_2325)) << 64) | u128::from(fnv(0x6c62_272e_07bb_0142))
-}
+pub use crate::fnv::fnv1a_128;
 
 crate::parameters! {
     /// The parameters of a mechanism file's FMU (SPEC §5): gravity, starting at the file's.

@@ -24,6 +24,7 @@
 //! The spanning tree (breadth-first from hub 0) leaves four cut joints, one per independent loop.
 
 use crate::graph::{Body, BodyId, Joint, JointId};
+use crate::kinematics::ConstantRates;
 use crate::model::{BuildError, DriveRange, Geometry, JointPlacement, Model, Placement};
 use nalgebra::{
     Isometry3, Matrix3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector3,
@@ -124,61 +125,38 @@ pub fn catalogue() -> crate::mechanisms::catalogue::Mechanism {
             })?;
         Ok(Built {
             model: build(&p)?,
-            evaluator: Box::new(SleRates::new()),
+            evaluator: Box::new(evaluator()),
         })
     })
 }
 
-/// The triple-SLE's evaluator: the closed-form placement and the closed-form joint rates of the
-/// module docs (every link turns at `±β̇` about its side's fixed axis `n`, so a hub joint's rate
-/// is `±β̇` and a hinge's `2β̇`, constant multiples of the drive rate: paper 1, Eqs. 3–10), so
-/// that no loop equations are solved, only the tree sums of the Jacobians and velocity-product
-/// terms ([`crate::kinematics::update_with_constant_rates`]). The same rates, Jacobians and
-/// accelerations as the general screw solve to rounding (`tests`); about a fifth of its cost.
-/// The drive range `(0, π/2)` holds no singular configuration (SPEC §1: rank 14 on it).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SleRates {
-    /// `u_j` per joint (arena order): the child link's rate minus the parent's, per unit `β̇`.
-    ratios: [f64; 15],
+/// The triple-SLE's joint-rate ratios (arena order, per unit `β̇`): every link turns at `±β̇`
+/// about its side's fixed axis `n`, so a hub joint's rate is `±β̇` and a hinge's `2β̇`, constant
+/// multiples of the drive rate (paper 1, Eqs. 3–10): the child link's rate minus the parent's,
+/// link rates `+1` (bottom→top links), `−1` (top→bottom), `0` (hubs). The built-in's evaluator
+/// is [`ConstantRates`] with them: no loop equations solved, only the tree sums of the Jacobians
+/// and velocity-product terms, the same rates, Jacobians and accelerations as the general screw
+/// solve to rounding (`tests/it/sle3_kinematics.rs`); the drive range `(0, π/2)` holds no
+/// singular configuration (SPEC §1: rank 14 on it).
+pub fn rate_ratios() -> [f64; 15] {
+    let link_rate = |body: u32| {
+        let b = body as usize;
+        SIDES.iter().fold(0.0, |r, &(_, _, up, down)| {
+            if b == up {
+                1.0
+            } else if b == down {
+                -1.0
+            } else {
+                r
+            }
+        })
+    };
+    JOINTS.map(|(parent, child, _, _)| link_rate(child) - link_rate(parent))
 }
 
-impl SleRates {
-    /// The ratios from the joint table: link rates `+1` (bottom→top links), `−1` (top→bottom),
-    /// `0` (hubs).
-    pub fn new() -> Self {
-        let link_rate = |body: u32| {
-            let b = body as usize;
-            SIDES.iter().fold(0.0, |r, &(_, _, up, down)| {
-                if b == up {
-                    1.0
-                } else if b == down {
-                    -1.0
-                } else {
-                    r
-                }
-            })
-        };
-        Self {
-            ratios: JOINTS.map(|(parent, child, _, _)| link_rate(child) - link_rate(parent)),
-        }
-    }
-}
-
-impl Default for SleRates {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl crate::kinematics::Evaluator for SleRates {
-    fn update(
-        &self,
-        model: &Model,
-        data: &mut crate::model::Data,
-        q: f64,
-    ) -> Result<(), crate::kinematics::KinematicsError> {
-        crate::kinematics::update_with_constant_rates(model, data, q, &self.ratios)
-    }
+/// The built-in's evaluator: [`ConstantRates`] with [`rate_ratios`].
+pub fn evaluator() -> ConstantRates {
+    ConstantRates::new(rate_ratios().to_vec())
 }
 
 /// The sketch in the FMU's documentation.

@@ -43,9 +43,14 @@ mod settings;
 mod simulation;
 pub mod stepping;
 
+/// The spacecraft bus, the other unit an FMI layer serves.
+pub use crate::bus;
+/// The hash of GUIDs, file digests and state checksums.
+pub use crate::fnv;
 pub use crate::mechanisms::catalogue::{
     DEFAULT_HOOP_SIDES, DeployedStop, Measure, Mechanism, MechanismKind, Source,
 };
+pub use crate::mechanisms::file::MAX_FILE_BYTES;
 pub use crate::mechanisms::params::{ParamClass, ParamSpec};
 pub use cosim::{CoSim, CoSimError, CoSimState};
 pub use outputs::{

@@ -36,7 +36,7 @@ fn twist_close(a: &Twist, b: &Twist, tol: f64) -> bool {
 }
 
 #[test]
-fn issue_3_check_values_n12_at_30_s_both_paths() {
+fn check_values_n12_at_30_s_both_paths() {
     let p = DoubleHoopParams::default();
     let model = dh::build(&p).unwrap();
     let (q, qd, qdd) = dh::default_scenario(30.0);
@@ -72,7 +72,7 @@ fn mobility_figures(model: &Model, q: f64) -> (usize, usize, usize, usize, usize
 }
 
 #[test]
-fn issue_3_mobility_closed_hoop_every_n() {
+fn mobility_closed_hoop_every_n() {
     let q = 60f64.to_radians();
     for n in [3usize, 4, 6, 12, 24, 60] {
         let model = dh::build(&params(n)).unwrap();
@@ -87,7 +87,7 @@ fn issue_3_mobility_closed_hoop_every_n() {
 }
 
 #[test]
-fn issue_3_mobility_sub_assemblies() {
+fn mobility_sub_assemblies() {
     let p = DoubleHoopParams::default();
     for theta in [20f64, 60.0, 110.0] {
         let q = theta.to_radians();
@@ -99,7 +99,7 @@ fn issue_3_mobility_sub_assemblies() {
 }
 
 #[test]
-fn issue_3_singular_at_full_deployment() {
+fn singular_at_full_deployment() {
     let p = DoubleHoopParams::default();
     let model = dh::build(&p).unwrap();
     let data = Data::new(&model);
@@ -191,7 +191,7 @@ fn assert_data_close(model: &Model, a: &Data, b: &Data, tol: f64, what: &str) {
 }
 
 #[test]
-fn issue_3_fast_path_equals_general_path() {
+fn fast_path_equals_general_path() {
     for (n, part) in [
         (12, Part::Hoop),
         (3, Part::Hoop),
@@ -256,7 +256,7 @@ fn sparse_solver_equals_dense_solver() {
 }
 
 #[test]
-fn issue_3_symmetry_every_sector_rates_equal_sector_0() {
+fn symmetry_every_sector_rates_equal_sector_0() {
     let n = 12;
     let model = dh::build(&params(n)).unwrap();
     let mut data = Data::new(&model);
@@ -287,7 +287,7 @@ fn issue_3_symmetry_every_sector_rates_equal_sector_0() {
 }
 
 #[test]
-fn issue_3_nodes_never_rotate() {
+fn nodes_never_rotate() {
     let p = DoubleHoopParams::default();
     let model = dh::build(&p).unwrap();
     let fast = FastPath::new(&p, Part::Hoop).unwrap();
@@ -320,7 +320,7 @@ const FD_H: f64 = 1e-6;
 const FD_TOL: f64 = 1e-6;
 
 #[test]
-fn issue_3_finite_differences_every_body() {
+fn finite_differences_every_body() {
     for part in [Part::Hoop, Part::TwoSectors] {
         let p = params(6);
         let model = dh::build_part(&p, part).unwrap();
@@ -371,7 +371,7 @@ fn issue_3_finite_differences_every_body() {
 
 /// Each joint's axis and point are fixed in both its parent's and its child's body frame.
 #[test]
-fn issue_3_joint_consistency() {
+fn joint_consistency() {
     for (n, part) in [(12, Part::Hoop), (5, Part::TwoSectors)] {
         let model = dh::build_part(&params(n), part).unwrap();
         let mut a = Data::new(&model);
@@ -403,7 +403,7 @@ fn issue_3_joint_consistency() {
 }
 
 #[test]
-fn issue_3_power_balance_with_gravity() {
+fn power_balance_with_gravity() {
     let p = DoubleHoopParams {
         g: Vector3::new(0.0, -3.0, -9.81),
         ..DoubleHoopParams::default()
@@ -445,7 +445,7 @@ fn issue_3_power_balance_with_gravity() {
 }
 
 #[test]
-fn issue_3_motion_inputs_checked() {
+fn motion_inputs_checked() {
     let p = DoubleHoopParams::default();
     let model = dh::build(&p).unwrap();
     let fast = FastPath::new(&p, Part::Hoop).unwrap();
@@ -503,7 +503,7 @@ fn issue_3_motion_inputs_checked() {
 }
 
 #[test]
-fn issue_3_invalid_designs_rejected() {
+fn invalid_designs_rejected() {
     let base = DoubleHoopParams::default();
     let cases: [(DoubleHoopParams, &str); 8] = [
         (DoubleHoopParams { sides: 2, ..base }, "N"),
@@ -559,7 +559,7 @@ fn issue_3_invalid_designs_rejected() {
 }
 
 #[test]
-fn issue_3_design_relations_and_names() {
+fn design_relations_and_names() {
     let p = DoubleHoopParams::default();
     let model = dh::build(&p).unwrap();
     let mut data = Data::new(&model);
@@ -606,7 +606,7 @@ fn issue_3_design_relations_and_names() {
 }
 
 #[test]
-fn issue_3_default_scenario() {
+fn default_scenario() {
     let (q0, v0, a0) = dh::default_scenario(0.0);
     assert!(close(q0, 10f64.to_radians(), 1e-15) && v0 == 0.0 && a0 == 0.0);
     let (q1, v1, _) = dh::default_scenario(dh::DEFAULT_STOP_TIME);

@@ -698,7 +698,7 @@ fn made_up_components(live: fmi2Component) -> Vec<(&'static str, fmi2Component)>
 }
 
 #[test]
-fn issue_14_calls_after_free_double_free_and_made_up_instances_are_errors() {
+fn calls_after_free_double_free_and_made_up_instances_are_errors() {
     let other = Fixture::new(true);
     let log: Box<Captured> = Box::default();
     let cb = callbacks(&log);
@@ -753,7 +753,7 @@ fn issue_14_calls_after_free_double_free_and_made_up_instances_are_errors() {
 }
 
 #[test]
-fn issue_14_foreign_freed_and_made_up_fmu_states_are_errors_with_a_message() {
+fn foreign_freed_and_made_up_fmu_states_are_errors_with_a_message() {
     let a = Fixture::new(true);
     let b = Fixture::new(true);
     let expect_error = |f: &Fixture, s: fmi2Status, what: &str| {
@@ -822,7 +822,7 @@ fn issue_14_foreign_freed_and_made_up_fmu_states_are_errors_with_a_message() {
 /// process with `SCREWFMU_PANIC_CHILD` (`logger` or `none`).
 #[cfg(feature = "panic-injection")]
 #[test]
-fn issue_14_panic_child() {
+fn panic_child() {
     let Ok(mode) = std::env::var("SCREWFMU_PANIC_CHILD") else {
         return;
     };
@@ -860,10 +860,10 @@ fn issue_14_panic_child() {
 
 #[cfg(feature = "panic-injection")]
 #[test]
-fn issue_14_a_panic_message_goes_to_the_logger_and_to_stderr_only_without_one() {
+fn a_panic_message_goes_to_the_logger_and_to_stderr_only_without_one() {
     let run = |mode: &str| {
         let out = std::process::Command::new(std::env::current_exe().unwrap())
-            .args(["--exact", "fmi2_abi::issue_14_panic_child", "--nocapture"])
+            .args(["--exact", "fmi2_abi::panic_child", "--nocapture"])
             .args(["--test-threads", "1"])
             .env("SCREWFMU_PANIC_CHILD", mode)
             .output()

@@ -591,7 +591,7 @@ fn momenta(f: &Fmu) -> (Vector3<f64>, Vector3<f64>) {
 /// modes; the latch's impulse is in the mean of the step that holds it; at t = 0 the means are
 /// the instantaneous wrenches.
 #[test]
-fn issue_12_step_means_are_the_momentum_delivered_impulses_included() {
+fn step_means_are_the_momentum_delivered_impulses_included() {
     // Differences of momenta of size ~10 over a step: rounding of a few ε of the momentum / h.
     let tol = |scale: f64, h: f64| 1e-13 * (1.0 + scale) / h;
     // At t = 0: the instantaneous values.
@@ -684,7 +684,7 @@ fn issue_12_step_means_are_the_momentum_delivered_impulses_included() {
 /// commanded polynomial, the base's angular velocity carried by its acceleration), to the
 /// Hermite rule's fourth order.
 #[test]
-fn issue_12_step_means_match_a_fine_quadrature_on_a_moving_base() {
+fn step_means_match_a_fine_quadrature_on_a_moving_base() {
     let base = BaseMotion {
         omega: Vector3::new(0.05, -0.02, 0.1),
         alpha: Vector3::new(-0.01, 0.03, 0.02),

@@ -115,7 +115,7 @@ fn open(name: &str) -> (FileFmu, PathBuf) {
 const SPEC_DIGITS: f64 = 1e-9;
 
 #[test]
-fn issue_10_files_of_the_built_ins_reproduce_the_spec_check_values_through_the_fmu() {
+fn files_of_the_built_ins_reproduce_the_spec_check_values_through_the_fmu() {
     let cases = [
         (
             "sle3.toml",
@@ -288,7 +288,7 @@ fn agree_with_the_built_in(name: &str, kind: MechanismKind, drive_mode: i32) -> 
 }
 
 #[test]
-fn issue_10_the_sle3_file_fmu_agrees_with_the_built_in_output_for_output_in_both_modes() {
+fn the_sle3_file_fmu_agrees_with_the_built_in_output_for_output_in_both_modes() {
     for mode in [0, 1] {
         let w = agree_with_the_built_in("sle3.toml", MechanismKind::TripleSle, mode);
         println!("sle3.toml, driveMode {mode}: worst relative difference {w:.2e}");
@@ -296,13 +296,13 @@ fn issue_10_the_sle3_file_fmu_agrees_with_the_built_in_output_for_output_in_both
 }
 
 #[test]
-fn issue_10_the_hoop_file_fmu_agrees_with_the_built_in_output_for_output() {
+fn the_hoop_file_fmu_agrees_with_the_built_in_output_for_output() {
     let w = agree_with_the_built_in("hoop12.toml", MechanismKind::DoubleHoop { n: 12 }, 0);
     println!("hoop12.toml: worst relative difference {w:.2e}");
 }
 
 #[test]
-fn issue_10_a_file_fmu_state_restores_bit_for_bit() {
+fn a_file_fmu_state_restores_bit_for_bit() {
     let (f, dir) = open("bennett.toml");
     let m = &f.t.mechanism;
     let (t0, h) = (m.start_time, m.step_size);
@@ -343,7 +343,7 @@ fn issue_10_a_file_fmu_state_restores_bit_for_bit() {
 }
 
 #[test]
-fn issue_10_the_guid_covers_the_file_and_bad_resources_are_refused_with_a_message() {
+fn the_guid_covers_the_file_and_bad_resources_are_refused_with_a_message() {
     let bytes = std::fs::read(example("bennett.toml")).unwrap();
     let table = VariableTable::new(file_mechanism(&bytes));
     let guid = description::guid(&table);
@@ -443,7 +443,7 @@ axis = [0.0, 0.0, 1.0]
 /// model `assembly::build` makes from the file with that gravity; a non-finite gravity is an
 /// error.
 #[test]
-fn issue_10_a_file_mechanisms_builds_share_its_placement_and_take_the_gravity() {
+fn a_file_mechanisms_builds_share_its_placement_and_take_the_gravity() {
     use screwfmu::kinematics;
     use screwfmu::mechanisms::assembly;
     use screwfmu::model::Data;

@@ -285,7 +285,7 @@ fn abi_run_of_the_default_experiment_matches_the_engine() {
 }
 
 #[test]
-fn issue_12_output_motion_tracks_the_command_to_fourth_order() {
+fn output_motion_tracks_the_command_to_fourth_order() {
     // β(t) = 1.1 − cos t, so every derivative is bounded by 1. With the jerk estimated from the
     // previous step's inputs (exact for quartics, `sim::stepping`) the step's angle errs by
     // about h⁴/24 |β⁽⁴⁾|, its rate by h³/6, its acceleration by h² (the first step, with no
@@ -314,7 +314,7 @@ fn issue_12_output_motion_tracks_the_command_to_fourth_order() {
 }
 
 #[test]
-fn issue_4_simulation_reproduces_the_spec_check_values() {
+fn simulation_reproduces_the_spec_check_values() {
     // SPEC's check values (9 digits) at the exact default-scenario state, through the
     // parameter table and the evaluator each FMU uses (the hoop's fast path).
     use screwfmu::sim::{Simulation, slot};

@@ -320,7 +320,7 @@ fn orders(v: &[f64]) -> Vec<f64> {
 }
 
 #[test]
-fn issue_12_the_mean_effector_coupling_is_second_order_and_delivers_the_latch() {
+fn the_mean_effector_coupling_is_second_order_and_delivers_the_latch() {
     let steps = [4e-3, 2e-3, 1e-3, 5e-4];
     // Up to 1.3 s the mechanism moves freely (it latches at 1.378 s); to 1.6 s the latch is in.
     let free: Vec<_> = steps.iter().map(|&h| run_effector(h, 1.3, true)).collect();

@@ -695,7 +695,7 @@ fn chain(n: usize) -> String {
 }
 
 #[test]
-fn issue_14_limits_on_size_bodies_and_joints() {
+fn limits_on_size_bodies_and_joints() {
     // The limits leave room for the double hoop with N = 48 (864 bodies, 1296 joints).
     const { assert!(MAX_BODIES >= 4 * 864 && MAX_JOINTS >= 6 * 1296) };
     let p = DoubleHoopParams {

@@ -342,7 +342,7 @@ fn invalid_parameters_are_rejected() {
     }
 }
 
-/// The closed-form rates (`sle3::SleRates`: hub joints `±1`, hinges `2` per unit `β̇`) against the
+/// The closed-form rates (`sle3::evaluator` (`ConstantRates`): hub joints `±1`, hinges `2` per unit `β̇`) against the
 /// general screw solve: the same rate ratios, zero acceleration terms, Jacobians,
 /// velocity-product terms and equation-of-motion terms at every test angle, and they close the
 /// loops. Both are backward-stable evaluations of the same quantities: they differ by rounding
@@ -353,7 +353,7 @@ fn invalid_parameters_are_rejected() {
 fn closed_form_rates_match_the_general_screw_solve() {
     use screwfmu::kinematics::Evaluator;
     let m = model();
-    let fast = sle3::SleRates::new();
+    let fast = sle3::evaluator();
     let (mut dg, mut df) = (Data::new(&m), Data::new(&m));
     let close = |a: f64, b: f64| (a - b).abs() <= CLOSURE_TOL * (1.0 + a.abs());
     for q in [1e-6, std::f64::consts::FRAC_PI_2 - 1e-6] {
