@@ -87,6 +87,12 @@ THETA0 = math.radians(10.0)
 THETA1 = math.radians(118.0)
 T_PROFILE = 120.0
 
+# No gravity: a bus in orbit and its mechanism fall freely together, so in the bus's frame no
+# gravity acts (the bus feels only the mechanism's wrench). The hoop's default g is 0 already;
+# a file mechanism keeps its file's gravity unless told, which would pull its bodies as on the
+# ground and spin the bus.
+ORBIT = {"g[1]": 0.0, "g[2]": 0.0, "g[3]": 0.0}
+
 # The spring deployment of examples/torque_deployment.py (it latches at phi within 120 s).
 SPRING = {
     "angle_start": THETA0,
@@ -95,6 +101,7 @@ SPRING = {
     "spring_stiffness": 0.05,
     "spring_reference": THETA0,
     "damping": 2.0,
+    **ORBIT,
 }
 
 
@@ -316,7 +323,7 @@ def run_coupled(
         raise ValueError(f"first_inputs must be initial, zero or initialized, not {first_inputs!r}")
     wiring, order = SCHEMES[scheme]
     src_names, dst_names = wiring_ports(wiring)
-    params = dict(SPRING) if drive == "spring" else {}
+    params = dict(SPRING) if drive == "spring" else dict(ORBIT)
     params.update(hoop_params or {})
     hoop = make_slave(hoop_fmu, "hoop", {"driveMode": 1 if drive == "spring" else 0}, params, timers)
     if drive == "cycloidal":
