@@ -23,6 +23,7 @@ mod forward_singular;
 mod free_floating;
 mod golden_values;
 mod joint_kinds;
+mod layering;
 mod mechanism_file;
 mod mobility_cases;
 mod screw_props;
