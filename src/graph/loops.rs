@@ -79,6 +79,7 @@ impl Topology {
     }
 
     /// The coordinates of joint `j`.
+    #[inline]
     pub fn coords_of(&self, j: JointId) -> std::ops::Range<usize> {
         self.offsets[j.index()]..self.offsets[j.index() + 1]
     }

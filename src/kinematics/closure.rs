@@ -215,6 +215,7 @@ impl Work {
 }
 
 /// Joint `k`'s described geometry.
+#[inline]
 fn geometry<'a>(model: &Model, lc: &'a LoopClosure, k: usize) -> JointGeometry<'a> {
     JointGeometry {
         kind: model.joints[k].kind,

@@ -41,6 +41,7 @@ pub(crate) struct JointGeometry<'a> {
 }
 
 /// `exp([S] angle)` for the unit screw of a revolute joint with axis `axis` through `point`.
+#[inline]
 pub(crate) fn revolute_exp(
     axis: &Unit<Vector3<f64>>,
     point: &Point3<f64>,
@@ -74,6 +75,7 @@ pub(crate) fn vec3(x: &[f64], c: usize) -> Vector3<f64> {
 /// The joint's displacement `X(θ)` of its second body relative to its first (described world
 /// frame) for its coordinates `theta`, or its inverse when `sign < 0`. A revolute joint's is
 /// computed exactly as before the other kinds existed (bit for bit).
+#[inline]
 pub(crate) fn displacement(g: JointGeometry<'_>, theta: &[f64], sign: f64) -> Isometry3<f64> {
     let u = g.axis.into_inner();
     match g.kind {
@@ -113,6 +115,7 @@ pub(crate) fn displacement(g: JointGeometry<'_>, theta: &[f64], sign: f64) -> Is
 /// The joint's screws at the current configuration (world frame, about the origin) into `out`
 /// (one per coordinate), with `d` its first body's displacement, and its first axis and point
 /// there (for [`crate::model::JointPlacement`]).
+#[inline]
 pub(crate) fn screws(
     g: JointGeometry<'_>,
     d: &Isometry3<f64>,
