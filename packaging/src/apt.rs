@@ -1,6 +1,6 @@
 //! Debian packages a task needs, installed by the task itself (docs/packaging.md): as root (CI,
 //! these machines) or through password-less `sudo`, idempotently and quietly, with apt-get's
-//! output in a log; otherwise an [`Unavailable::NotPermitted`] that says what to run.
+//! output in `target/apt.log`; otherwise an [`Unavailable::NotPermitted`] that says what to run.
 //!
 //! A fresh machine's package lists are as old as its image: installing from them gives old
 //! versions (Debian's `rustc-web` 1.85 from bookworm main where bookworm-security has a newer
@@ -8,7 +8,7 @@
 //! per run: [`REFRESHED`] is the xtask's one piece of process state.
 
 use crate::Res;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::OnceLock;
 
@@ -48,6 +48,11 @@ pub fn installed_version(package: &str) -> Option<String> {
     let text = String::from_utf8_lossy(&o.stdout);
     let (status, version) = text.split_once('\t')?;
     (o.status.success() && status.ends_with(" installed")).then(|| version.trim().to_string())
+}
+
+/// Where apt-get's output goes: one log of the workspace for every task.
+fn log() -> PathBuf {
+    crate::root().join("target/apt.log")
 }
 
 /// Whether `package` is installed (dpkg's status "install ok installed").
@@ -126,7 +131,8 @@ fn refresh(how: &[&str], log: &Path) -> Result<(), Unavailable> {
 
 /// Installs (or upgrades to the refreshed lists' candidates) `packages` with apt-get after this
 /// run's refresh of the lists; `what` names the task in the messages.
-fn install(packages: &[&str], what: &str, log: &Path) -> Result<(), Unavailable> {
+fn install(packages: &[&str], what: &str) -> Result<(), Unavailable> {
+    let log = &log();
     let Some(how) = privilege() else {
         return Err(Unavailable::NotPermitted(format!(
             "{} needs {} (not root and no password-less sudo: run `sudo apt-get update && sudo \
@@ -170,22 +176,22 @@ fn install(packages: &[&str], what: &str, log: &Path) -> Result<(), Unavailable>
 }
 
 /// Installs those of `packages` that are missing, from freshly refreshed lists.
-pub fn ensure(packages: &[&str], what: &str, log: &Path) -> Result<(), Unavailable> {
+pub fn ensure(packages: &[&str], what: &str) -> Result<(), Unavailable> {
     let missing: Vec<&str> = packages.iter().copied().filter(|p| !installed(p)).collect();
     if missing.is_empty() {
         return Ok(());
     }
-    install(&missing, what, log)
+    install(&missing, what)
 }
 
 /// Upgrades `packages` (installed or not) to the candidates of freshly refreshed lists.
-pub fn upgrade(packages: &[&str], what: &str, log: &Path) -> Result<(), Unavailable> {
-    install(packages, what, log)
+pub fn upgrade(packages: &[&str], what: &str) -> Result<(), Unavailable> {
+    install(packages, what)
 }
 
 /// [`ensure`] for a task that cannot go on without the packages: every failure is its one line.
-pub fn require(packages: &[&str], what: &str, log: &Path) -> Res<()> {
-    ensure(packages, what, log).map_err(|e| e.message().to_string())
+pub fn require(packages: &[&str], what: &str) -> Res<()> {
+    ensure(packages, what).map_err(|e| e.message().to_string())
 }
 
 #[cfg(test)]

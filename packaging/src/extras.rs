@@ -42,11 +42,7 @@ const FMI_CRATE: &str = "tests/fmi-crate/Cargo.toml";
 /// `target/fmi-crate`.
 pub fn fmi_crate_tests() -> Res<()> {
     // bindgen loads libclang: Debian's libclang-dev, from refreshed lists when missing.
-    crate::apt::require(
-        &["libclang-dev"],
-        "the fmi crate's bindgen build",
-        &root().join("target/apt.log"),
-    )?;
+    crate::apt::require(&["libclang-dev"], "the fmi crate's bindgen build")?;
     let target = root().join("target/fmi-crate");
     let manifest = root().join(FMI_CRATE);
     run(

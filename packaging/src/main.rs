@@ -615,11 +615,7 @@ fn write_view_pages(fmus: &[PathBuf]) -> Res<()> {
 /// lists when missing.
 fn ensure_chromium() -> Res<()> {
     const CHROMIUM: &str = "/usr/bin/chromium";
-    apt::require(
-        &["chromium"],
-        "the browser test",
-        &root().join("target/apt.log"),
-    )?;
+    apt::require(&["chromium"], "the browser test")?;
     match Path::new(CHROMIUM).exists() {
         true => Ok(()),
         false => Err(format!(
@@ -717,11 +713,7 @@ fn windows_leg_toolchain() -> Res<Res<win64::Toolchain>> {
 /// modes, both mechanisms and the bus, FMU states, bad calls) under valgrind memcheck: any
 /// invalid read or write, use of uninitialized memory, or definite or indirect leak fails.
 fn memcheck() -> Res<()> {
-    apt::require(
-        &["valgrind"],
-        "the memory harness",
-        &root().join("target/apt.log"),
-    )?;
+    apt::require(&["valgrind"], "the memory harness")?;
     // The features of the workspace test run above, so nothing is rebuilt.
     let out = cargo()
         .args(["test", "-p", "screwfmu", "--features", "panic-injection"])

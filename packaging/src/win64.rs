@@ -78,9 +78,8 @@ fn check_rustc(found: Version, needed: &Needed, rustc: &Path) -> Res<()> {
 /// sure its rustc is as new as the library's dependency tree needs ([`crate::msrv`]), upgrading
 /// Debian's Rust when it is older; the toolchain found, or why it cannot be had.
 pub fn install(root: &Path) -> Result<Toolchain, Unavailable> {
-    let log = root.join("target/apt.log");
     let what = "the win64 FMU binary";
-    apt::ensure(&PACKAGES, what, &log)?;
+    apt::ensure(&PACKAGES, what)?;
     let needed = msrv::needed(root, TARGET).map_err(Unavailable::Failed)?;
     let rustc = debian_rustc();
     let found = msrv::rustc_version(&rustc).map_err(Unavailable::Failed)?;
@@ -91,7 +90,7 @@ pub fn install(root: &Path) -> Result<Toolchain, Unavailable> {
             needed.version,
             needed.by
         );
-        apt::upgrade(&RUST_PACKAGES, what, &log)?;
+        apt::upgrade(&RUST_PACKAGES, what)?;
         let now = msrv::rustc_version(&rustc).map_err(Unavailable::Failed)?;
         check_rustc(now, &needed, &rustc).map_err(|e| {
             Unavailable::Failed(format!(
@@ -100,7 +99,8 @@ pub fn install(root: &Path) -> Result<Toolchain, Unavailable> {
             ))
         })?;
     }
-    Toolchain::find(root).map_err(Unavailable::Failed)
+    // The rustc is checked above: only the programs are left to find.
+    Toolchain::locate().map_err(Unavailable::Failed)
 }
 
 /// The cross toolchain's programs.
@@ -122,11 +122,19 @@ fn runs(program: &Path) -> bool {
 }
 
 impl Toolchain {
-    /// Debian's cargo and rustc (`/usr/bin`, or `SCREWFMU_WIN64_CARGO`, `SCREWFMU_WIN64_RUSTC`)
-    /// with the std sources in the rustc's sysroot, the rustc as new as the workspace at `root`
-    /// needs, and mingw-w64's gcc and binutils on PATH; `Err` says what is missing or too old,
-    /// in one line.
+    /// [`Self::locate`], with a rustc as new as the workspace at `root` needs; `Err` says what
+    /// is missing or too old, in one line.
     pub fn find(root: &Path) -> Res<Toolchain> {
+        let tc = Toolchain::locate()?;
+        let needed = msrv::needed(root, TARGET)?;
+        check_rustc(msrv::rustc_version(&tc.rustc)?, &needed, &tc.rustc)?;
+        Ok(tc)
+    }
+
+    /// Debian's cargo and rustc (`/usr/bin`, or `SCREWFMU_WIN64_CARGO`, `SCREWFMU_WIN64_RUSTC`)
+    /// with the std sources in the rustc's sysroot, and mingw-w64's gcc and binutils on PATH,
+    /// whatever the rustc's version; `Err` says what is missing, in one line.
+    fn locate() -> Res<Toolchain> {
         let var = |k: &str, d: &str| PathBuf::from(std::env::var(k).unwrap_or_else(|_| d.into()));
         let tc = Toolchain {
             cargo: var("SCREWFMU_WIN64_CARGO", "/usr/bin/cargo"),
@@ -158,8 +166,6 @@ impl Toolchain {
                 return Err(format!("{p} not found"));
             }
         }
-        let needed = msrv::needed(root, TARGET)?;
-        check_rustc(msrv::rustc_version(&tc.rustc)?, &needed, &tc.rustc)?;
         Ok(tc)
     }
 

@@ -285,11 +285,7 @@ fn wine_has(name: &str) -> bool {
 /// ([`crate::win64::install`]): the cross toolchain and Wine. `Err` says why the leg cannot run
 /// here: [`Unavailable::NotPermitted`] skips it, [`Unavailable::Failed`] fails the tests.
 pub fn toolchain_for_tests(root: &Path) -> Result<Toolchain, Unavailable> {
-    crate::apt::ensure(
-        &[PACKAGE],
-        "the Windows tests",
-        &root.join("target/apt.log"),
-    )?;
+    crate::apt::ensure(&[PACKAGE], "the Windows tests")?;
     wine_programs().map_err(Unavailable::Failed)?;
     crate::win64::install(root)
 }
