@@ -53,7 +53,8 @@ impl CoSim {
             .ok_or_else(|| fail("the model was not built"))?;
         // NOTE: a file mechanism's model range carries the loop closure's continuation margin
         // beyond the user's [min, max]; the check and the message use the user's range.
-        let range_doc = match mech.source {
+        // Written only when a message needs it (not on every step).
+        let range_doc = || match mech.source {
             Source::File { .. } => mech.drive_range_doc.clone(),
             _ => range.describe(),
         };
@@ -61,7 +62,8 @@ impl CoSim {
             |q: f64| range.contains(q) && q >= mech.drive_limits.0 && q <= mech.drive_limits.1;
         if !admissible(qa) {
             return Err(fail(format!(
-                "angle_in = {qa} rad at t = {tc} is outside the admissible range {range_doc} of {}",
+                "angle_in = {qa} rad at t = {tc} is outside the admissible range {} of {}",
+                range_doc(),
                 mech.drive_symbol
             )));
         }
@@ -75,8 +77,9 @@ impl CoSim {
         if !admissible(q) {
             return Err(fail(format!(
                 "the commanded motion reaches {} = {q} rad at t = {t_end} (angle_in + speed_in*h \
-                 + accel_in*h^2/2 + jerk*h^3/6), outside the admissible range {range_doc}",
+                 + accel_in*h^2/2 + jerk*h^3/6), outside the admissible range {}",
                 mech.drive_symbol,
+                range_doc(),
             )));
         }
         let start = self
